@@ -1,0 +1,55 @@
+# Martin & Moyce (1952) dam break, quasi-2D.
+#
+# This file is also the commented reference example of the scene format: it
+# writes out EVERY key (with its unit and default in the comment).  The formal
+# definition is shipwave/config/scene.schema.yaml.  SI units throughout.
+#
+# Water column of width a = 0.1 m and height 2a = 0.2 m at the left end of a
+# 0.6 m tank; the domain is 0.3 m tall with an open top.  The y direction is
+# made thin (4 particle layers, dx = 0.005 -> 0.02 m) and closed by two mirror
+# walls, so the flow is two-dimensional.
+
+name: dam_break_quasi2d            # required; letters, digits, '_' and '-' only
+description: "Martin & Moyce dam break, a = 0.1 m, quasi-2D (4 layers in y)"  # optional, default ""
+
+domain:                            # required; the box holding the simulation, m
+  min: [0.0, 0.0, 0.0]             # lower corner [x, y, z], m
+  max: [0.6, 0.02, 0.3]            # upper corner, m, each > min; y extent = 4 * dx
+
+walls:                             # required ([] for none); free-slip mirror walls on domain faces
+  - {axis: x, side: min}           # axis: x | y | z ; side: min | max ; no duplicates
+  - {axis: x, side: max}
+  - {axis: y, side: min}
+  - {axis: y, side: max}
+  - {axis: z, side: min}           # no z max wall: open top
+
+fluid:                             # required, >= 1 block, filled on a cubic lattice of spacing dx
+  - box: {min: [0.0, 0.0, 0.0], max: [0.1, 0.02, 0.2]}   # m; inside the walls, >= dx thick
+
+physics:                           # optional section
+  rho0: 1000.0                     # reference density, kg/m^3, > 0; default 1000
+  gravity: [0.0, 0.0, -9.81]       # m/s^2; default [0, 0, -9.81]
+  c0: null                         # speed of sound, m/s, > 0; default null -> derived:
+                                   #   c0 = c0_factor * max(u_max, sqrt(|g| * H_max)),
+                                   #   H_max = tallest fluid block height (here 10 * 1.981 = 19.8 m/s)
+  c0_factor: 10.0                  # >= 1; default 10; used only when c0 is null
+  u_max: 1.981                     # expected peak flow speed, m/s, >= 0; default 0;
+                                   #   dam break: sqrt(2 g H) = sqrt(2 * 9.81 * 0.2) = 1.981
+
+numerics:                          # required section
+  dx: 0.005                        # particle spacing, m, > 0; REQUIRED; multiplied by --scale
+  h_over_dx: 1.33                  # smoothing length / dx, in [0.5, 3.0]; default 1.33
+  kernel: gaussian                 # gaussian | wendland_c2; default gaussian
+  cfl: 1.5                         # acoustic CFL on h/(c0 + |u|max), (0, 3.2]; default 1.5
+                                   #   (3.2 = RK4 stability limit of this scheme minus a margin)
+  density_diffusion: antuono       # antuono | molteni_colagrossi | none; default antuono
+  delta: 0.1                       # density diffusion coefficient, >= 0; default 0.1
+  alpha: 0.01                      # artificial viscosity, >= 0; default 0.01
+  neighbour_skin: 0.1              # Verlet skin / kernel support radius, [0, 1]; default 0.1
+  density_bound: 0.2               # stop if max |rho - rho0|/rho0 exceeds this, (0, 1]; default 0.2
+
+run:                               # required section
+  t_end: 0.3                       # physical end time, s, > 0; REQUIRED
+  snapshot_interval: 0.015         # s between particle snapshots, > 0; default null -> t_end/20
+  diagnostics_interval: 0.0        # s between diagnostics records, >= 0, 0 = every step; default 0
+  progress_interval_s: 5.0         # wall-clock s between console progress lines, > 0; default 5

@@ -1,0 +1,169 @@
+"""Scene checks that JSON Schema cannot express.
+
+They run on the schema-valid, default-filled scene dict (dx already scaled)
+and return :class:`Problem` objects in document order.  Geometry comparisons
+use a tolerance of 1e-9 times the domain size so that values written with a
+finite number of decimals (0.02 vs 4*0.005) compare as intended.
+"""
+from __future__ import annotations
+
+import math
+import warnings
+
+from .errors import Problem, SceneWarning, show
+from .model import AXES
+
+__all__ = ["semantic_problems", "derive_c0", "reference_speed", "scene_warnings"]
+
+
+def semantic_problems(d: dict, scale: float) -> list[Problem]:
+    probs = _domain_problems(d)
+    if probs:  # the other geometry checks compare against the domain
+        return probs
+    probs += _wall_problems(d)
+    probs += _fluid_problems(d, scale)
+    if not probs:  # c0 derivation needs sane fluid blocks
+        probs += _c0_problems(d)
+    return probs
+
+
+def _tol(d: dict) -> float:
+    lo, hi = d["domain"]["min"], d["domain"]["max"]
+    return 1e-9 * max([abs(v) for v in lo + hi] + [1e-3])
+
+
+def _domain_problems(d: dict) -> list[Problem]:
+    lo, hi = d["domain"]["min"], d["domain"]["max"]
+    out = []
+    for i, ax in enumerate(AXES):
+        if not hi[i] > lo[i]:
+            out.append(Problem(
+                ("domain", "max"),
+                f"must be > domain.min on every axis, but along {ax} max = {show(hi[i])} m "
+                f"and min = {show(lo[i])} m",
+                f"make domain.max[{i}] larger than domain.min[{i}] (the domain box must have "
+                "a positive size along x, y and z)"))
+    return out
+
+
+def _wall_problems(d: dict) -> list[Problem]:
+    out, seen = [], {}
+    for j, w in enumerate(d["walls"]):
+        key = (w["axis"], w["side"])
+        if key in seen:
+            out.append(Problem(
+                ("walls", j),
+                f"duplicate wall {{axis: {key[0]}, side: {key[1]}}} (already given as "
+                f"walls[{seen[key]}])", "remove one of the two entries"))
+        else:
+            seen[key] = j
+    return out
+
+
+def _fluid_problems(d: dict, scale: float) -> list[Problem]:
+    dx, tol = d["numerics"]["dx"], _tol(d)
+    dlo, dhi = d["domain"]["min"], d["domain"]["max"]
+    walls = {(w["axis"], w["side"]): j for j, w in enumerate(d["walls"])}
+    scaled = f" (after --scale {show(scale)})" if scale != 1.0 else ""
+    out: list[Problem] = []
+    for k, block in enumerate(d["fluid"]):
+        lo, hi = block["box"]["min"], block["box"]["max"]
+        base = ("fluid", k, "box")
+        for i, ax in enumerate(AXES):
+            ext = hi[i] - lo[i]
+            if not ext > 0:
+                out.append(Problem(
+                    base + ("max",),
+                    f"must be > min on every axis, but along {ax} max = {show(hi[i])} m and "
+                    f"min = {show(lo[i])} m (the block has no volume)",
+                    f"make fluid[{k}].box.max[{i}] larger than fluid[{k}].box.min[{i}]"))
+            elif ext < dx * (1.0 - 1e-9):
+                out.append(Problem(
+                    base,
+                    f"extent along {ax} is {ext:.6g} m, less than one particle spacing "
+                    f"dx = {dx:.6g} m{scaled}, so no particle layer fits",
+                    f"make the block at least dx thick along {ax}, or use a smaller dx"
+                    + (" or a smaller --scale" if scale > 1.0 else "")))
+        for i, ax in enumerate(AXES):
+            for side, value, limit, beyond in (("min", lo[i], dlo[i], lo[i] < dlo[i] - tol),
+                                               ("max", hi[i], dhi[i], hi[i] > dhi[i] + tol)):
+                if not beyond:
+                    continue
+                rel = "below" if side == "min" else "above"
+                if (ax, side) in walls:
+                    what = (f"fluid outside the walls: {ax} = {show(value)} m is {rel} the wall "
+                            f"walls[{walls[(ax, side)]}] {{axis: {ax}, side: {side}}} at "
+                            f"{ax} = {show(limit)} m")
+                else:
+                    what = (f"fluid outside the domain: {ax} = {show(value)} m is {rel} "
+                            f"domain.{side}[{i}] = {show(limit)} m")
+                out.append(Problem(base + (side,), what,
+                                   f"keep the block inside the domain box "
+                                   f"(between domain.min and domain.max along {ax}), or enlarge "
+                                   "the domain"))
+    for k in range(len(d["fluid"])):
+        for j in range(k):
+            common = _overlap(d["fluid"][j]["box"], d["fluid"][k]["box"], tol)
+            if common:
+                out.append(Problem(
+                    ("fluid", k, "box"),
+                    f"overlaps fluid[{j}] (common region {show(common[0])} to "
+                    f"{show(common[1])} m); particles there would be created twice",
+                    "make the blocks touch at a face at most, e.g. split the region into "
+                    "non-overlapping boxes"))
+    return out
+
+
+def _overlap(a: dict, b: dict, tol: float):
+    lo = [max(x, y) for x, y in zip(a["min"], b["min"])]
+    hi = [min(x, y) for x, y in zip(a["max"], b["max"])]
+    if all(h - l > tol for l, h in zip(lo, hi)):
+        return [round(v, 12) for v in lo], [round(v, 12) for v in hi]
+    return None
+
+
+def reference_speed(d: dict) -> float:
+    """max(u_max, sqrt(|g| H_max)), H_max = largest fluid-block extent along gravity."""
+    g = d["physics"]["gravity"]
+    gmag = math.sqrt(sum(c * c for c in g))
+    h_max = 0.0
+    if gmag > 0:
+        for block in d["fluid"]:
+            lo, hi = block["box"]["min"], block["box"]["max"]
+            h_max = max(h_max, sum(abs(c) / gmag * (b - a) for c, a, b in zip(g, lo, hi)))
+    return max(d["physics"]["u_max"], math.sqrt(gmag * max(h_max, 0.0)))
+
+
+def derive_c0(d: dict) -> float:
+    """c0 = c0_factor * reference_speed (used when physics.c0 is null)."""
+    return d["physics"]["c0_factor"] * reference_speed(d)
+
+
+def _c0_problems(d: dict) -> list[Problem]:
+    c0 = derive_c0(d) if d["physics"]["c0"] is None else 1.0
+    if not (math.isfinite(c0) and c0 > 0):
+        return [Problem(
+            ("physics", "c0"),
+            f"cannot be derived: c0 = c0_factor * max(u_max, sqrt(|g| * H_max)) = {show(c0)} "
+            f"(u_max = {show(d['physics']['u_max'])} m/s, gravity = "
+            f"{show(d['physics']['gravity'])} m/s^2)",
+            "give physics.c0 in m/s explicitly, or set physics.u_max to the expected peak "
+            "flow speed")]
+    return []
+
+
+def scene_warnings(d: dict, fname: str) -> None:
+    """Warn (SceneWarning) about valid but suspicious settings."""
+    c0 = d["physics"]["c0"]
+    ref = reference_speed(d)
+    if c0 is not None and c0 < 10.0 * ref:
+        warnings.warn(
+            f"Scene file {fname}, key 'physics.c0': c0 = {c0:.6g} m/s is below 10 x the "
+            f"reference speed {ref:.4g} m/s, so density errors may exceed 1%. Consider "
+            "c0: null (derived) or a larger c0.", SceneWarning, stacklevel=3)
+    run = d["run"]
+    if run["snapshot_interval"] is not None and run["snapshot_interval"] > run["t_end"]:
+        warnings.warn(
+            f"Scene file {fname}, key 'run.snapshot_interval': {run['snapshot_interval']:.6g} s "
+            f"is longer than t_end = {run['t_end']:.6g} s, so only the initial state is "
+            "saved. Use a smaller interval.", SceneWarning, stacklevel=3)

@@ -1,0 +1,170 @@
+"""Frozen dataclass tree of a validated scene (all defaults filled in, SI units).
+
+Instances are built by :func:`shipwave.config.load_scene`.  The scene-value
+fields deliberately carry no defaults of their own -- the schema's ``default``
+fields are the single source of default values.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+__all__ = ["Vec3", "AXES", "Domain", "Wall", "FluidBlock", "Physics", "Numerics",
+           "RunSettings", "SceneConfig"]
+
+Vec3 = tuple[float, float, float]
+AXES = ("x", "y", "z")
+
+
+@dataclass(frozen=True)
+class Domain:
+    """Axis-aligned box holding the simulation, m."""
+    min: Vec3
+    max: Vec3
+
+    @property
+    def size(self) -> Vec3:
+        return tuple(b - a for a, b in zip(self.min, self.max))  # type: ignore[return-value]
+
+    def to_dict(self) -> dict:
+        return {"min": list(self.min), "max": list(self.max)}
+
+
+@dataclass(frozen=True)
+class Wall:
+    """Free-slip mirror wall on a face of the domain: plane ``x[axis_index] == position``."""
+    axis: str       # 'x' | 'y' | 'z'
+    side: str       # 'min' | 'max'
+    position: float  # m, the coordinate of the domain face
+
+    @property
+    def axis_index(self) -> int:
+        return AXES.index(self.axis)
+
+    @property
+    def normal(self) -> Vec3:
+        """Unit normal pointing into the fluid."""
+        n = [0.0, 0.0, 0.0]
+        n[self.axis_index] = 1.0 if self.side == "min" else -1.0
+        return tuple(n)  # type: ignore[return-value]
+
+    def to_dict(self) -> dict:
+        return {"axis": self.axis, "side": self.side}
+
+
+@dataclass(frozen=True)
+class FluidBlock:
+    """Box filled with fluid particles on a cubic lattice of spacing dx, m."""
+    min: Vec3
+    max: Vec3
+
+    @property
+    def size(self) -> Vec3:
+        return tuple(b - a for a, b in zip(self.min, self.max))  # type: ignore[return-value]
+
+    def to_dict(self) -> dict:
+        return {"box": {"min": list(self.min), "max": list(self.max)}}
+
+
+@dataclass(frozen=True)
+class Physics:
+    rho0: float           # kg/m^3
+    gravity: Vec3          # m/s^2
+    c0: float             # m/s, effective (given, or derived when c0_derived)
+    c0_factor: float      # -
+    u_max: float          # m/s
+    c0_derived: bool      # True when the file had c0: null
+
+    @property
+    def g(self) -> float:
+        return math.sqrt(sum(c * c for c in self.gravity))
+
+    def to_dict(self) -> dict:
+        return {"rho0": self.rho0, "gravity": list(self.gravity), "c0": self.c0,
+                "c0_factor": self.c0_factor, "u_max": self.u_max}
+
+
+@dataclass(frozen=True)
+class Numerics:
+    dx: float             # m, after --scale
+    h_over_dx: float
+    kernel: str           # 'gaussian' | 'wendland_c2'
+    cfl: float
+    density_diffusion: str  # 'antuono' | 'molteni_colagrossi' | 'none'
+    delta: float
+    alpha: float
+    neighbour_skin: float   # fraction of the kernel support radius
+    density_bound: float    # max |rho-rho0|/rho0
+
+    @property
+    def h(self) -> float:
+        """Smoothing length, m."""
+        return self.h_over_dx * self.dx
+
+    def to_dict(self) -> dict:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+@dataclass(frozen=True)
+class RunSettings:
+    t_end: float                # s
+    snapshot_interval: float    # s (t_end/20 when not given)
+    diagnostics_interval: float  # s, 0 = every step
+    progress_interval_s: float  # wall-clock s
+
+    def to_dict(self) -> dict:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+@dataclass(frozen=True)
+class SceneConfig:
+    name: str
+    description: str
+    domain: Domain
+    walls: tuple[Wall, ...]
+    fluid: tuple[FluidBlock, ...]
+    physics: Physics
+    numerics: Numerics
+    run: RunSettings
+    source: Path                 # the scene file, as given to load_scene
+    scale: float = 1.0           # dx multiplier that was applied
+    overrides: tuple[tuple[str, Any], ...] = field(default=(), compare=False, hash=False)
+
+    def to_dict(self, provenance: bool = True) -> dict:
+        """Plain JSON-able dict of the effective scene.
+
+        Without provenance it is a valid scene in file format (dx already
+        scaled, c0 resolved): dumping it to YAML and loading it again gives
+        equal domain, walls, fluid, physics values, numerics and run.  With
+        provenance, a ``provenance`` entry records the source file, scale,
+        overrides and whether c0 was derived.
+        """
+        out: dict[str, Any] = {
+            "name": self.name,
+            "description": self.description,
+            "domain": self.domain.to_dict(),
+            "walls": [w.to_dict() for w in self.walls],
+            "fluid": [b.to_dict() for b in self.fluid],
+            "physics": self.physics.to_dict(),
+            "numerics": self.numerics.to_dict(),
+            "run": self.run.to_dict(),
+        }
+        if provenance:
+            out["provenance"] = {
+                "source": str(self.source),
+                "source_resolved": str(Path(self.source).resolve()),
+                "scale": self.scale,
+                "overrides": {k: _plain(v) for k, v in self.overrides},
+                "c0_derived": self.physics.c0_derived,
+            }
+        return out
+
+
+def _plain(value: Any) -> Any:
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    return value

@@ -1,0 +1,113 @@
+"""Run outputs of :class:`~solver.simulation.Simulation`: snapshots, diagnostics, run.json, console.
+
+``RunOutputs`` writes under ``out_dir``::
+
+    particles.xdmf, snapshots/particles_<step>.h5   particle snapshots (ParaView opens the .xdmf)
+    last_good.xdmf, snapshots/last_good_<step>.h5   only after a blow-up: the state before the failing step
+    diagnostics.csv                                 the diagnostics time series (one row per interval)
+    run.json                                        scene, provenance, counts, wall time, exit status
+
+``NullOutputs`` keeps the diagnostics in memory only (tests, benchmarks).
+"""
+import sys
+
+from .diagnostics import COLUMNS, UNITS
+
+
+class NullOutputs:
+    """Keep diagnostics in ``sim.history``; write no file, print nothing."""
+
+    def __init__(self, sim):
+        self.sim = sim
+
+    def start(self):
+        pass
+
+    def diagnostics(self, row):
+        self.sim.history.append(row)
+
+    def snapshot(self, step, time, fields, label=None):
+        pass
+
+    def progress(self, wall_s):
+        pass
+
+    def message(self, text):
+        pass
+
+    def finish(self, status, error, wall_time_s):
+        return _record(self.sim, status, error, wall_time_s)
+
+
+class RunOutputs(NullOutputs):
+    """Write every output atomically under ``sim.out_dir`` and report progress on the console."""
+
+    def __init__(self, sim):
+        from .io import DiagnosticsWriter, RunRecord, SnapshotWriter, provenance
+
+        super().__init__(sim)
+        out = sim.out_dir
+        out.mkdir(parents=True, exist_ok=True)
+        self.snapshots = SnapshotWriter(out, prefix="particles")
+        self._last_good_writer = lambda: SnapshotWriter(out, prefix="last_good")
+        self.table = DiagnosticsWriter(out / "diagnostics.csv", COLUMNS, units=UNITS)
+        self.record = RunRecord(out / "run.json", {"provenance": provenance(), "scene": sim.scene.summary(),
+                                                   **sim.extra_record})
+        self.stream = sim.stream
+        self._last_print = -1e300
+        self._rows_since_flush = 0
+
+    def start(self):
+        self.record.update(status="running", t_end=self.sim.t_end).write()
+
+    def diagnostics(self, row):
+        super().diagnostics(row)
+        self.table.append(row)
+        self._rows_since_flush += 1
+        if self._rows_since_flush >= 50:
+            self.table.flush()
+            self._rows_since_flush = 0
+
+    def snapshot(self, step, time, fields, label=None):
+        writer = self.snapshots if label is None else self._last_good_writer()
+        writer.write(step, time, fields)
+        self.table.flush()
+
+    def progress(self, wall_s):
+        sim = self.sim
+        if sim.progress_interval_s is None or sim.progress_interval_s <= 0:
+            return
+        if wall_s - self._last_print < sim.progress_interval_s and sim.time < sim.t_end:
+            return
+        self._last_print = wall_s
+        frac = sim.time / sim.t_end
+        eta = wall_s * (1.0 - frac) / frac if frac > 0 else float("nan")
+        print(f"step {sim.step:7d}  t = {sim.time:.5g} s ({100 * frac:5.1f} %)  dt = {sim.dt:.3e} s "
+              f"[{sim.limiter}]  wall {wall_s:7.1f} s  ETA {eta:7.1f} s", file=self.stream, flush=True)
+
+    def message(self, text):
+        print(text, file=sys.stderr, flush=True)
+
+    def finish(self, status, error, wall_time_s):
+        self.table.flush()
+        rec = _record(self.sim, status, error, wall_time_s)
+        self.record.update(**rec).write()
+        return rec
+
+
+def _record(sim, status, error, wall_time_s):
+    rhs = sim.rhs
+    return {
+        "status": status,
+        "error": error,
+        "t_end": sim.t_end,
+        "time_reached": sim.time,
+        "steps": sim.step,
+        "rhs_evaluations": sim.step * sim.integrator.stages,
+        "neighbour_rebuilds": sim.rebuilds,
+        "n_particles": int(sim.fluid.n),
+        "n_ghost": int(rhs.n_ghost),
+        "pair_interactions": int(rhs.pairs_evaluated),
+        "wall_time_s": wall_time_s,
+        "memory_bytes_per_particle": rhs.memory_bytes() / max(1, sim.fluid.n) if rhs.table is not None else None,
+    }

@@ -1,0 +1,135 @@
+"""Assemble pass 1 / pass 2 for a scene and evaluate them on a stage state."""
+from functools import lru_cache
+
+import numpy as np
+
+from ..neighbours import build_table
+from .force_pass import fuse_bodies, fuse_pairs, make_force_pass
+from .gradient_pass import make_gradient_pass
+
+
+@lru_cache(maxsize=None)
+def _compiled(kernel, pair_key, body_key):
+    """Compile (once per process) the passes for a kernel and a tuple of (term class, offset)."""
+    pairs = [cls.make_pair(off) for cls, off in pair_key]
+    bodies = [cls.make_body(off) for cls, off in body_key]
+    grad_pass = make_gradient_pass(kernel.grad_factor)
+    force_pass = make_force_pass(kernel.grad_factor, fuse_pairs(pairs), fuse_bodies(bodies))
+    return grad_pass, force_pass
+
+
+class RightHandSide:
+    """Right-hand side ``(drho/dt, du/dt)`` of the fluid particles.
+
+    Parameters
+    ----------
+    kernel : solver.kernels.Kernel
+    h : float
+        Smoothing length [m].
+    pair_terms, body_terms : list
+        Term objects (see :mod:`solver.terms`); only these contribute code.
+    eos : solver.terms.LinearEOS
+    constants : solver.terms._base.Constants
+    walls : solver.boundaries.MirrorWalls or None
+    skin : float
+        Verlet skin [m] added to the support radius for the neighbour table.
+    """
+
+    def __init__(self, kernel, h, pair_terms, body_terms, eos, constants, walls=None, skin=0.0):
+        self.kernel = kernel
+        self.h = float(h)
+        self.inv_h = 1.0 / self.h
+        self.radius = kernel.support * self.h
+        self.skin = float(skin)
+        self.eos = eos
+        self.walls = walls
+        self.needs_gradient = any(getattr(t, "needs_gradient", False) for t in pair_terms)
+        params, pair_key, body_key = [], [], []
+        for t in pair_terms:
+            pair_key.append((type(t), len(params)))
+            params += t.param_values(constants)
+        for t in body_terms:
+            body_key.append((type(t), len(params)))
+            params += t.param_values(constants)
+        self.params = np.array(params + [0.0], dtype=np.float64)
+        self._grad_pass, self._force_pass = _compiled(kernel, tuple(pair_key), tuple(body_key))
+        self.n_fluid = 0
+        self.n_ghost = 0
+        self.table = None
+        self.x_build = None
+        self.pairs_evaluated = 0  # pair interactions inside the support, both passes
+        self.fallback_count = 0
+
+    # ------------------------------------------------------------------ neighbours
+    def rebuild(self, x_fluid: np.ndarray, v, rho, m) -> None:
+        """Choose the ghosts and build the neighbour table for the current positions."""
+        n = x_fluid.shape[0]
+        reach = self.radius + self.skin
+        self.n_ghost = self.walls.select(x_fluid, reach) if self.walls is not None else 0
+        self._allocate(n, self.n_ghost)
+        self._load(x_fluid, v, rho, m)
+        # lattice estimate of the neighbour count within R + skin, plus a margin for compression
+        width = int(4.18879 * (reach * self.inv_h) ** 3 * (self.h / self._dx_hint) ** 3 * 1.25) + 16
+        self.table = build_table(self.x[:n], self.x, reach, width_hint=width)
+        self.x_build = x_fluid.copy()
+
+    def max_displacement(self, x_fluid: np.ndarray) -> float:
+        """Largest distance a fluid particle moved since the last rebuild [m]."""
+        d = x_fluid - self.x_build
+        return float(np.sqrt((d * d).sum(axis=1).max())) if d.size else 0.0
+
+    def set_spacing_hint(self, dx: float) -> None:
+        self._dx_hint = float(dx)
+
+    _dx_hint = 1.0
+
+    def _allocate(self, n, ng):
+        if self.n_fluid == n and self.x is not None and self.x.shape[0] == n + ng:
+            return
+        nt = n + ng
+        self.n_fluid = n
+        self.x = np.zeros((nt, 3))
+        self.v = np.zeros((nt, 3))
+        self.rho = np.zeros(nt)
+        self.p = np.zeros(nt)
+        self.V = np.zeros(nt)
+        self.grad = np.zeros((nt, 3))
+        self.lam = np.ones(n)
+        self.fallback = np.zeros(n, dtype=np.int8)
+        self.npairs = np.zeros(n, dtype=np.int64)
+
+    x = None
+
+    def _load(self, x, v, rho, m):
+        n = self.n_fluid
+        self.x[:n] = x
+        self.v[:n] = v
+        self.rho[:n] = rho
+        self.eos.pressure(rho, self.p[:n])
+        np.divide(m, rho, out=self.V[:n])
+        if self.walls is not None and self.n_ghost:
+            self.walls.update(n, self.eos.c0, self.eos.rho0, self.x, self.v, self.rho, self.p, self.V)
+
+    # ------------------------------------------------------------------ evaluation
+    def __call__(self, x, v, rho, m, drho_out, acc_out) -> None:
+        """Evaluate the rates for the stage state ``(x, v, rho)`` into the output arrays."""
+        self._load(x, v, rho, m)
+        n = self.n_fluid
+        r2max = self.radius * self.radius
+        t = self.table
+        if self.needs_gradient:
+            self._grad_pass(n, self.x, self.rho, self.V, t.index, t.count, self.inv_h, r2max,
+                            self.grad, self.lam, self.fallback)
+            self.fallback_count = int(self.fallback.sum())
+            if self.walls is not None and self.n_ghost:
+                self.walls.update_gradient(n, self.eos.c0, self.rho, self.grad)
+        self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.count,
+                         self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs)
+        # pass 1 visits the same pairs as pass 2: count them for each pass that ran
+        self.pairs_evaluated += int(self.npairs.sum()) * (2 if self.needs_gradient else 1)
+
+    def memory_bytes(self) -> int:
+        """Bytes held by the particle arrays and the neighbour table."""
+        arrays = [self.x, self.v, self.rho, self.p, self.V, self.grad, self.lam, self.fallback, self.npairs]
+        return sum(a.nbytes for a in arrays) + (self.table.nbytes() if self.table is not None else 0)
+

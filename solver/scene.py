@@ -1,0 +1,81 @@
+"""A Scene is the list of terms and boundaries a case needs, plus its initial particles.
+
+Nothing that a scene does not name is compiled or executed: a closed tank has
+no open-boundary code, a scene without walls no ghosts.
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .boundaries import MirrorWalls
+from .kernels import Kernel
+from .particles import FluidParticles
+from .rhs import RightHandSide
+from .terms import LinearEOS
+from .terms._base import Constants
+
+
+@dataclass
+class Scene:
+    """Everything the time loop needs to advance one case.
+
+    Parameters (SI units)
+    ---------------------
+    name : case name.
+    fluid : initial fluid particles.
+    kernel, h, dx : kernel, smoothing length [m], particle spacing [m].
+    eos : linear equation of state (gives c0 and rho0).
+    pair_terms, body_terms : term objects of :mod:`solver.terms`.
+    walls : planar mirror walls, or None.
+    gravity : acceleration vector [m/s^2] (for energies and ghosts).
+    domain_lo, domain_hi : the box particles may not leave [m].
+    cfl : acoustic CFL number on h.
+    skin : Verlet skin [m].
+    density_bound : blow-up guard on |rho - rho0| / rho0.
+    """
+
+    name: str
+    fluid: FluidParticles
+    kernel: Kernel
+    h: float
+    dx: float
+    eos: LinearEOS
+    pair_terms: list
+    body_terms: list
+    walls: MirrorWalls = None
+    gravity: tuple = (0.0, 0.0, -9.81)
+    domain_lo: np.ndarray = field(default_factory=lambda: np.full(3, -np.inf))
+    domain_hi: np.ndarray = field(default_factory=lambda: np.full(3, np.inf))
+    cfl: float = 1.5
+    skin: float = 0.0
+    density_bound: float = 0.2
+    description: dict = field(default_factory=dict)
+
+    @property
+    def constants(self) -> Constants:
+        return Constants(h=self.h, c0=self.eos.c0, rho0=self.eos.rho0)
+
+    def build_rhs(self) -> RightHandSide:
+        rhs = RightHandSide(
+            self.kernel, self.h, self.pair_terms, self.body_terms, self.eos, self.constants,
+            walls=self.walls, skin=self.skin,
+        )
+        rhs.set_spacing_hint(self.dx)
+        return rhs
+
+    def summary(self) -> dict:
+        """Short JSON-able description for run.json."""
+        return {
+            "name": self.name,
+            "n_fluid": int(self.fluid.n),
+            "kernel": self.kernel.name,
+            "h": self.h,
+            "dx": self.dx,
+            "h_over_dx": self.h / self.dx,
+            "c0": self.eos.c0,
+            "rho0": self.eos.rho0,
+            "cfl": self.cfl,
+            "skin": self.skin,
+            "terms": [type(t).__name__ + repr(t)[len(type(t).__name__):] for t in self.pair_terms + self.body_terms],
+            "walls": [] if self.walls is None else [f"{'xyz'[w.axis]}{w.side}@{w.position:g}" for w in self.walls.planes],
+        }

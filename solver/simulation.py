@@ -1,0 +1,163 @@
+"""The time loop: RK4 steps, neighbour-table upkeep, outputs on a schedule, the blow-up guard.
+
+``Simulation.run`` owns time and nothing else: outputs, diagnostics and
+progress are written on their schedules by small helpers; every file is
+written atomically (see :mod:`solver.io`).  Output times are hit exactly by
+shortening the step that would overshoot them.
+"""
+import math
+import sys
+import time as wallclock
+from pathlib import Path
+
+import numpy as np
+
+from . import diagnostics
+from .guard import BlowUpError, check_state
+from .integrators import RK4
+from .particles import FLUID
+from .timestep import max_norm, stable_dt
+
+
+class Simulation:
+    """Advance a :class:`~solver.scene.Scene` to ``t_end`` [s].
+
+    Parameters
+    ----------
+    scene : Scene
+    t_end : float
+        End time [s].
+    out_dir : path or None
+        Output folder (snapshots, diagnostics.csv, run.json); None writes nothing.
+    snapshot_interval, diagnostics_interval : float
+        Output cadence in simulated seconds (0 = every step for diagnostics).
+    progress_interval_s : float
+        Wall-clock seconds between console progress lines (<= 0: silent).
+    """
+
+    def __init__(self, scene, t_end, out_dir=None, snapshot_interval=None, diagnostics_interval=0.0,
+                 progress_interval_s=5.0, stream=sys.stdout, extra_record=None):
+        self.scene = scene
+        self.t_end = float(t_end)
+        self.fluid = scene.fluid.copy()
+        self.rhs = scene.build_rhs()
+        self.integrator = RK4()
+        self.time = 0.0
+        self.step = 0
+        self.dt = 0.0
+        self.rebuilds = 0
+        self.out_dir = Path(out_dir) if out_dir is not None else None
+        self.snapshot_interval = snapshot_interval if snapshot_interval else self.t_end / 20.0
+        self.diagnostics_interval = float(diagnostics_interval)
+        self.progress_interval_s = progress_interval_s
+        self.stream = stream
+        self.extra_record = extra_record or {}
+        self.history = []  # diagnostics rows kept in memory as well
+        self._writers = None
+
+    # ------------------------------------------------------------------ neighbours
+    def _maybe_rebuild(self, reorder: bool, dt_estimate: float = 0.0) -> None:
+        rhs = self.rhs
+        if rhs.table is not None:
+            u_max = max_norm(self.fluid.v)
+            # the table stays valid while every particle moved less than skin/2
+            if 2.0 * (rhs.max_displacement(self.fluid.x) + 1.5 * dt_estimate * u_max) < rhs.skin:
+                return
+        if reorder:
+            self._sort_by_cell()
+        rhs.rebuild(self.fluid.x, self.fluid.v, self.fluid.rho, self.fluid.m)
+        self.rebuilds += 1
+
+    def _sort_by_cell(self) -> None:
+        from .neighbours import CellGrid, cell_order
+
+        grid = CellGrid.covering(self.fluid.x, self.rhs.radius + self.rhs.skin)
+        _, _, order = cell_order(self.fluid.x, grid)
+        self.fluid.permute(order)
+
+    def _check_stage(self, x_stage) -> None:
+        # a stage state must also stay within skin/2 of the build positions
+        d = x_stage - self.rhs.x_build
+        if 2.0 * math.sqrt(float(np.einsum("ij,ij->i", d, d).max())) >= self.rhs.skin:
+            self.rhs.rebuild(x_stage, self.fluid.v, self.fluid.rho, self.fluid.m)
+            self.rebuilds += 1
+
+    # ------------------------------------------------------------------ one step
+    def advance(self, dt_max: float = math.inf) -> float:
+        """One RK4 step of at most ``dt_max``; returns the step taken."""
+        s = self.scene
+        self._maybe_rebuild(reorder=True, dt_estimate=self.dt)
+        self.integrator.first_stage(self.fluid, self.rhs)
+        dt, self.limiter = stable_dt(s.h, s.eos.c0, s.cfl, max_norm(self.fluid.v), max_norm(self.integrator.acc))
+        dt = min(dt, dt_max)
+        self.integrator.finish_step(self.fluid, self.rhs, dt, before_stage=self._check_stage)
+        self.time += dt
+        self.step += 1
+        self.dt = dt
+        return dt
+
+    # ------------------------------------------------------------------ the loop
+    def run(self) -> dict:
+        """Run to ``t_end``; returns the run record (also written to run.json)."""
+        from . import outputs
+
+        self._writers = outputs.RunOutputs(self) if self.out_dir is not None else outputs.NullOutputs(self)
+        w = self._writers
+        w.start()
+        t_wall0 = wallclock.perf_counter()
+        next_snap = 0.0
+        next_diag = 0.0
+        eps = 1e-12 * max(1.0, self.t_end)
+        last_good = None
+        status, error = "completed", None
+        try:
+            while True:
+                if self.time >= next_diag - eps:
+                    w.diagnostics(self._measure())
+                    next_diag = self.time + self.diagnostics_interval
+                if self.time >= next_snap - eps:
+                    w.snapshot(self.step, self.time, self._fields())
+                    next_snap += self.snapshot_interval
+                if self.time >= self.t_end - eps:
+                    break
+                last_good = (self.step, self.time, self.fluid.copy())
+                self.advance(dt_max=min(next_snap, self.t_end) - self.time)
+                check_state(self.step, self.time, self.fluid, s_rho0(self), self.scene.density_bound,
+                            self.scene.walls, self.scene.domain_lo, self.scene.domain_hi)
+                w.progress(wallclock.perf_counter() - t_wall0)
+        except BlowUpError as exc:
+            status, error = "failed", str(exc)
+            if last_good is not None:
+                step, t, good = last_good
+                w.snapshot(step, t, self._fields(good), label="last_good")
+            w.message(error)
+        except KeyboardInterrupt:
+            status, error = "interrupted", "interrupted by the user (Ctrl-C)"
+            w.message(error)
+        wall = wallclock.perf_counter() - t_wall0
+        record = w.finish(status=status, error=error, wall_time_s=wall)
+        if status == "failed":
+            self.error = error
+        return record
+
+    # ------------------------------------------------------------------ helpers
+    def _measure(self) -> dict:
+        return diagnostics.measure(
+            self.step, self.time, self.dt, self.fluid, self.scene.gravity, self.scene.eos,
+            self.rhs.fallback_count, self.rhs.n_ghost,
+        )
+
+    def _fields(self, fluid=None) -> dict:
+        f = self.fluid if fluid is None else fluid
+        return {
+            "position": f.x,
+            "velocity": f.v,
+            "density": f.rho,
+            "pressure": self.scene.eos.pressure(f.rho),
+            "id": f.id,
+            "kind": np.full(f.n, FLUID, dtype=np.int8),
+        }
+
+
+def s_rho0(sim) -> float:
+    return sim.scene.eos.rho0

@@ -1,0 +1,31 @@
+r"""Continuity equation, velocity-divergence part (seed §II.A, first line).
+
+.. math:: \left.\frac{D\rho_i}{Dt}\right|_{\rm cont} = -\rho_i \sum_j (\mathbf u_j-\mathbf u_i)\cdot\nabla_i W_{ij} V_j
+
+Units: kg m^-3 s^-1.  Reference: Antuono et al. (2010) CPC 181:532.
+"""
+from dataclasses import dataclass
+
+from .._jit import JIT_INLINE, njit
+from ._base import Constants, cached_factory
+
+
+@dataclass(frozen=True)
+class Continuity:
+    """Density rate from the SPH velocity divergence."""
+
+    n_params = 0
+    needs_gradient = False
+
+    def param_values(self, c: Constants):
+        return []
+
+    @cached_factory
+    def make_pair(offset):
+        @njit(**JIT_INLINE)
+        def pair(i, j, rx, ry, rz, r2, F, Vj, v, rho, p, grad, par):
+            # (u_j - u_i) . grad_i W_ij with grad_i W_ij = F r_ij
+            du_dot_r = (v[j, 0] - v[i, 0]) * rx + (v[j, 1] - v[i, 1]) * ry + (v[j, 2] - v[i, 2]) * rz
+            return -rho[i] * F * du_dot_r * Vj, 0.0, 0.0, 0.0
+
+        return pair

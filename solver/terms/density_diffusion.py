@@ -1,0 +1,64 @@
+r"""Numerical density diffusion of delta-SPH (seed §II.A; method_notes §0, §2).
+
+.. math::
+    \left.\frac{D\rho_i}{Dt}\right|_{\delta} = \delta h c_0 \sum_j \boldsymbol\psi_{ij}\cdot\nabla_i W_{ij} V_j,
+    \qquad
+    \boldsymbol\psi_{ij} = 2(\rho_j-\rho_i)\frac{\mathbf r_{ji}}{|\mathbf r_{ji}|^2}
+        - \left(\langle\nabla\rho\rangle^L_i + \langle\nabla\rho\rangle^L_j\right)
+
+With :math:`\nabla_iW_{ij}=F\mathbf r_{ij}` the first part is
+:math:`2(\rho_j-\rho_i)(\mathbf r_{ji}\cdot F\mathbf r_{ij})/r^2 = -2F(\rho_j-\rho_i)`.
+
+* :class:`AntuonoDensityDiffusion` (Antuono et al. 2010, CPC 181:532) uses the
+  renormalised gradient :math:`\langle\nabla\rho\rangle^L` of pass 1; for a linear
+  (e.g. hydrostatic) density field each pair term vanishes exactly.
+* :class:`MolteniColagrossiDensityDiffusion` (Molteni & Colagrossi 2009, CPC
+  180:861) drops the gradient; it diffuses the hydrostatic stratification and
+  is kept as the reference that shows the correction is active.
+"""
+from dataclasses import dataclass
+
+from .._jit import JIT_INLINE, njit
+from ._base import Constants, cached_factory
+
+
+@dataclass(frozen=True)
+class AntuonoDensityDiffusion:
+    """delta-term with the renormalised density gradient; ``delta`` dimensionless (0.1)."""
+
+    delta: float = 0.1
+    n_params = 1
+    needs_gradient = True
+
+    def param_values(self, c: Constants):
+        return [self.delta * c.h * c.c0]
+
+    @cached_factory
+    def make_pair(offset):
+        @njit(**JIT_INLINE)
+        def pair(i, j, rx, ry, rz, r2, F, Vj, v, rho, p, grad, par):
+            # (<grad rho>_i + <grad rho>_j) . grad_i W_ij
+            gsum = (grad[i, 0] + grad[j, 0]) * rx + (grad[i, 1] + grad[j, 1]) * ry + (grad[i, 2] + grad[j, 2]) * rz
+            return par[offset] * F * (-2.0 * (rho[j] - rho[i]) - gsum) * Vj, 0.0, 0.0, 0.0
+
+        return pair
+
+
+@dataclass(frozen=True)
+class MolteniColagrossiDensityDiffusion:
+    """delta-term without the gradient correction (not hydrostatically neutral)."""
+
+    delta: float = 0.1
+    n_params = 1
+    needs_gradient = False
+
+    def param_values(self, c: Constants):
+        return [self.delta * c.h * c.c0]
+
+    @cached_factory
+    def make_pair(offset):
+        @njit(**JIT_INLINE)
+        def pair(i, j, rx, ry, rz, r2, F, Vj, v, rho, p, grad, par):
+            return -2.0 * par[offset] * F * (rho[j] - rho[i]) * Vj, 0.0, 0.0, 0.0
+
+        return pair

@@ -1,0 +1,31 @@
+r"""Pressure force in the symmetric (p_i + p_j) form (seed §II.A, second line).
+
+.. math:: \left.\frac{D\mathbf u_i}{Dt}\right|_{p} = -\frac{1}{\rho_i}\sum_j (p_j+p_i)\nabla_i W_{ij} V_j
+
+Multiplied by :math:`m_i=\rho_iV_i` the pair force is antisymmetric in (i, j),
+so total linear momentum is conserved to round-off.  Units: m s^-2.
+"""
+from dataclasses import dataclass
+
+from .._jit import JIT_INLINE, njit
+from ._base import Constants, cached_factory
+
+
+@dataclass(frozen=True)
+class PressureGradient:
+    """Symmetric pressure-gradient force."""
+
+    n_params = 0
+    needs_gradient = False
+
+    def param_values(self, c: Constants):
+        return []
+
+    @cached_factory
+    def make_pair(offset):
+        @njit(**JIT_INLINE)
+        def pair(i, j, rx, ry, rz, r2, F, Vj, v, rho, p, grad, par):
+            s = -(p[i] + p[j]) * F * Vj / rho[i]
+            return 0.0, s * rx, s * ry, s * rz
+
+        return pair

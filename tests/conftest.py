@@ -1,0 +1,41 @@
+"""Shared test helpers: small particle sets and a bare right-hand side."""
+import numpy as np
+import pytest
+
+from solver.kernels import get_kernel
+from solver.particles import FluidParticles, lattice_block
+from solver.rhs import RightHandSide
+from solver.terms import LinearEOS
+from solver.terms._base import Constants
+
+
+def make_rhs(terms, body=(), kernel="gaussian", h=0.0133, c0=20.0, rho0=1000.0, walls=None, skin=0.0, dx=0.01):
+    """A RightHandSide for arbitrary particles (no scene needed)."""
+    eos = LinearEOS(c0, rho0)
+    rhs = RightHandSide(get_kernel(kernel), h, list(terms), list(body), eos, Constants(h, c0, rho0),
+                        walls=walls, skin=skin)
+    rhs.set_spacing_hint(dx)
+    return rhs
+
+
+def particles(x, v=None, rho=None, dx=0.01, rho0=1000.0):
+    n = x.shape[0]
+    v = np.zeros((n, 3)) if v is None else v
+    rho = np.full(n, rho0) if rho is None else rho
+    return FluidParticles(np.ascontiguousarray(x), np.ascontiguousarray(v), rho, rho * dx**3,
+                          np.arange(n, dtype=np.int64))
+
+
+def evaluate(rhs, p):
+    """Rebuild the table and evaluate once; returns (drho, acc)."""
+    rhs.rebuild(p.x, p.v, p.rho, p.m)
+    drho = np.zeros(p.n)
+    acc = np.zeros((p.n, 3))
+    rhs(p.x, p.v, p.rho, p.m, drho, acc)
+    return drho, acc
+
+
+@pytest.fixture
+def cube_lattice():
+    """A 12^3 lattice of spacing 0.01 m (free surface on all sides)."""
+    return lattice_block(np.zeros(3), np.full(3, 0.12), 0.01)

@@ -1,0 +1,50 @@
+"""Kernel normalisation, gradient consistency and lattice sums (method_notes §1.2, §1.4)."""
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import quad
+
+from solver.kernels import get_kernel
+from solver.particles import lattice_block
+
+
+@pytest.mark.parametrize("name", ["gaussian", "wendland_c2"])
+def test_normalisation_by_quadrature(name):
+    k = get_kernel(name)
+    h = 0.7
+    val, _ = quad(lambda r: 4 * math.pi * r * r * k.value(r * r, 1 / h), 0, k.support * h, limit=200)
+    assert abs(val - 1.0) < 1e-9
+
+
+@pytest.mark.parametrize("name", ["gaussian", "wendland_c2"])
+def test_gradient_factor_is_derivative(name):
+    """F r = dW/dr (central differences) inside the support."""
+    k = get_kernel(name)
+    h = 1.0
+    for r in np.linspace(0.05, 0.97 * k.support, 25):
+        e = 1e-6
+        dw = (k.value((r + e) ** 2, 1 / h) - k.value((r - e) ** 2, 1 / h)) / (2 * e)
+        assert k.grad_factor(r * r, 1 / h) * r == pytest.approx(dw, rel=1e-6, abs=1e-10)
+
+
+def test_gaussian_constant():
+    assert get_kernel("gaussian").sigma == pytest.approx(0.1801178221, rel=1e-9)
+
+
+@pytest.mark.parametrize("h_over_dx, shepard, bxx, neighbours", [(1.33, 1.00008, 0.9996, 251), (0.887, 1.0027, 0.991, 81)])
+def test_lattice_sums(h_over_dx, shepard, bxx, neighbours):
+    """Sum W V and B_xx on a perfect lattice equal the values of method_notes §1.4."""
+    k = get_kernel("gaussian")
+    dx = 1.0
+    h = h_over_dx * dx
+    pts = lattice_block(np.full(3, -10.0), np.full(3, 10.0), dx)
+    centre = pts[np.argmin((pts**2).sum(axis=1))]
+    r = pts - centre
+    r2 = (r * r).sum(axis=1)
+    inside = r2 < (k.support * h) ** 2
+    w = np.array([k.value(q, 1 / h) for q in r2[inside]])
+    f = np.array([k.grad_factor(q, 1 / h) for q in r2[inside]])
+    assert inside.sum() == neighbours
+    assert w.sum() * dx**3 == pytest.approx(shepard, abs=1e-4)
+    assert -(f * r[inside, 0] ** 2).sum() * dx**3 == pytest.approx(bxx, abs=1e-3)

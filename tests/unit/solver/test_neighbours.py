@@ -1,0 +1,39 @@
+"""The cell-list/Verlet table finds exactly the brute-force neighbours."""
+import numpy as np
+import pytest
+
+from solver.neighbours import brute_force_pairs, build_table
+
+
+def table_pairs(x_dest, x_src, radius, width_hint=4):
+    t = build_table(x_dest, x_src, radius, width_hint=width_hint)
+    return sorted((i, int(j)) for i in range(x_dest.shape[0]) for j in t.index[i, : t.count[i]])
+
+
+def test_random_points_match_brute_force():
+    rng = np.random.default_rng(1)
+    x = rng.uniform(-0.3, 0.7, size=(600, 3))
+    assert table_pairs(x, x, 0.11) == brute_force_pairs(x, x, 0.11)
+
+
+def test_lattice_on_cell_faces_match_brute_force():
+    """Points exactly on cell faces (lattice spacing = radius / 2) and at exactly the radius."""
+    g = np.arange(8) * 0.05
+    x = np.array(np.meshgrid(g, g, g, indexing="ij")).reshape(3, -1).T.copy()
+    # radius = 2 spacings: pairs at exactly r = radius must be excluded, both sides agree
+    assert table_pairs(x, x, 0.1) == brute_force_pairs(x, x, 0.1)
+    assert table_pairs(x, x, 0.1000001) == brute_force_pairs(x, x, 0.1000001)
+
+
+def test_destinations_subset_and_overflow_growth():
+    rng = np.random.default_rng(2)
+    src = rng.uniform(0, 1, size=(2000, 3))
+    dest = src[:300]
+    # width_hint far too small: the table must grow, not drop neighbours
+    assert table_pairs(dest, src, 0.15, width_hint=1) == brute_force_pairs(dest, src, 0.15)
+
+
+def test_clustered_points():
+    rng = np.random.default_rng(3)
+    x = np.vstack([rng.normal(0, 0.01, size=(200, 3)), rng.uniform(-1, 1, size=(200, 3))])
+    assert table_pairs(x, x, 0.05) == brute_force_pairs(x, x, 0.05)
