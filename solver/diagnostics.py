@@ -11,7 +11,7 @@ import numpy as np
 COLUMNS = [
     "step", "time", "dt", "kinetic_energy", "potential_energy", "elastic_energy", "total_energy",
     "mass", "momentum_x", "momentum_y", "momentum_z", "max_speed", "max_density_deviation",
-    "gradient_fallbacks", "n_fluid", "n_ghost",
+    "gradient_fallbacks", "wall_corrections", "n_fluid", "n_ghost",
 ]
 UNITS = {
     "time": "s", "dt": "s", "kinetic_energy": "J", "potential_energy": "J", "elastic_energy": "J",
@@ -20,7 +20,7 @@ UNITS = {
 }
 
 
-def measure(step, time, dt, fluid, gravity, eos, fallbacks, n_ghost) -> dict:
+def measure(step, time, dt, fluid, gravity, eos, fallbacks, n_ghost, wall_corrections=0) -> dict:
     """One row of the diagnostics table for the current state."""
     m = fluid.m
     speed2 = np.einsum("ij,ij->i", fluid.v, fluid.v)
@@ -34,5 +34,5 @@ def measure(step, time, dt, fluid, gravity, eos, fallbacks, n_ghost) -> dict:
         "mass": float(m.sum()), "momentum_x": float(mom[0]), "momentum_y": float(mom[1]),
         "momentum_z": float(mom[2]), "max_speed": float(np.sqrt(speed2.max())),
         "max_density_deviation": float(np.abs(fluid.rho / eos.rho0 - 1.0).max()),
-        "gradient_fallbacks": int(fallbacks), "n_fluid": fluid.n, "n_ghost": int(n_ghost),
+        "gradient_fallbacks": int(fallbacks), "wall_corrections": int(wall_corrections), "n_fluid": fluid.n, "n_ghost": int(n_ghost),
     }

@@ -105,6 +105,7 @@ def _record(sim, status, error, wall_time_s):
         "steps": sim.step,
         "rhs_evaluations": sim.step * sim.integrator.stages,
         "neighbour_rebuilds": sim.rebuilds,
+        "wall_corrections": sim.wall_corrections,
         "n_particles": int(sim.fluid.n),
         "n_ghost": int(rhs.n_ghost),
         "pair_interactions": int(rhs.pairs_evaluated),

@@ -46,6 +46,7 @@ class Simulation:
         self.step = 0
         self.dt = 0.0
         self.rebuilds = 0
+        self.wall_corrections = 0  # no-penetration safeguard activations (see MirrorWalls)
         self.out_dir = Path(out_dir) if out_dir is not None else None
         self.snapshot_interval = snapshot_interval if snapshot_interval else self.t_end / 20.0
         self.diagnostics_interval = float(diagnostics_interval)
@@ -91,6 +92,8 @@ class Simulation:
         dt, self.limiter = stable_dt(s.h, s.eos.c0, s.cfl, max_norm(self.fluid.v), max_norm(self.integrator.acc))
         dt = min(dt, dt_max)
         self.integrator.finish_step(self.fluid, self.rhs, dt, before_stage=self._check_stage)
+        if s.walls is not None:
+            self.wall_corrections += s.walls.enforce_no_penetration(self.fluid.x, self.fluid.v, 0.25 * s.dx)
         self.time += dt
         self.step += 1
         self.dt = dt
@@ -144,7 +147,7 @@ class Simulation:
     def _measure(self) -> dict:
         return diagnostics.measure(
             self.step, self.time, self.dt, self.fluid, self.scene.gravity, self.scene.eos,
-            self.rhs.fallback_count, self.rhs.n_ghost,
+            self.rhs.fallback_count, self.rhs.n_ghost, self.wall_corrections,
         )
 
     def _fields(self, fluid=None) -> dict:

@@ -125,6 +125,30 @@ def _update_ghost_gradient(parent, code, offset, g, inv_c02, rho, grad):
                 grad[gk, a] = -grad[j, a] + 2.0 * rho[j] * g[a] * inv_c02
 
 
+@njit(**JIT_SERIAL)
+def _no_penetration(x, v, lo, hi, has_lo, has_hi, d_min):
+    """Zero the wall-normal velocity of particles closer than d_min that move towards a wall;
+    mirror back any particle found beyond a wall plane.  Returns the number of corrections."""
+    count = 0
+    for i in range(x.shape[0]):
+        for a in range(3):
+            if has_lo[a]:
+                d = x[i, a] - lo[a]
+                if d < d_min and v[i, a] < 0.0:
+                    if d < 0.0:
+                        x[i, a] = lo[a] - d
+                    v[i, a] = 0.0
+                    count += 1
+            if has_hi[a]:
+                d = hi[a] - x[i, a]
+                if d < d_min and v[i, a] > 0.0:
+                    if d < 0.0:
+                        x[i, a] = hi[a] + d
+                    v[i, a] = 0.0
+                    count += 1
+    return count
+
+
 class MirrorWalls:
     """The set of planar walls of a box-shaped tank or channel.
 
@@ -163,6 +187,14 @@ class MirrorWalls:
     def update_gradient(self, offset, c0, rho, grad):
         """Mirror the renormalised density gradient of the parents onto the ghosts."""
         _update_ghost_gradient(self.parent, self.code, offset, self.g, 1.0 / c0**2, rho, grad)
+
+    def enforce_no_penetration(self, x: np.ndarray, v: np.ndarray, d_min: float) -> int:
+        """Safeguard applied once per step (method_notes §4.5, AQUAgpusph's elastic bounce with
+        restitution 0): the kernel-gradient repulsion of a ghost vanishes as a particle reaches the
+        wall (grad W -> 0 as r -> 0) and near the free-surface tip the pressure is ~0, so a particle
+        sliding along the floor can cross it.  Particles within ``d_min`` moving towards a wall lose
+        their normal velocity; one found beyond a plane is mirrored back.  Returns the count."""
+        return _no_penetration(x, v, self.lo, self.hi, self.has_lo, self.has_hi, d_min)
 
     def outside(self, x: np.ndarray) -> np.ndarray:
         """Indices of particles that are beyond a wall plane (penetrated the wall)."""

@@ -1,0 +1,114 @@
+"""``shipwave`` command line: one sub-command per stage.
+
+    shipwave run SCENE.yaml --out DIR [--threads N] [--scale S] [--t-end T] [--set key=value ...]
+
+Exit codes: 0 completed, 2 bad input (message names file and key), 3 the run
+blew up (message names step, time, particles and cause; run.json says so),
+130 interrupted.
+"""
+import argparse
+import os
+import sys
+from pathlib import Path
+
+
+def _parser():
+    p = argparse.ArgumentParser(prog="shipwave", description=__doc__.split("\n\n")[0])
+    sub = p.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run", help="run one scene with the delta-SPH solver")
+    r.add_argument("scene", help="scene file (YAML), e.g. config/cases/dam_break_quasi2d.yaml")
+    r.add_argument("--out", required=True, help="output folder (snapshots, diagnostics.csv, run.json)")
+    r.add_argument("--threads", type=int, default=None, help="numba threads (default: all cores)")
+    r.add_argument("--scale", type=float, default=1.0, help="multiply dx by S for quick runs (default 1)")
+    r.add_argument("--t-end", type=float, default=None, help="override run.t_end [s]")
+    r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override any scene key, e.g. --set numerics.cfl=1.0 (repeatable)")
+    r.add_argument("--quiet", action="store_true", help="no progress lines")
+    r.set_defaults(func=cmd_run)
+    d = sub.add_parser("demo", help="the default demo: a quasi-2D dam break against Martin & Moyce (1952)")
+    d.add_argument("--out", default="results/demo", help="output folder (default results/demo)")
+    d.add_argument("--scale", type=float, default=1.0, help="multiply dx by S (default 1)")
+    d.add_argument("--threads", type=int, default=None)
+    d.set_defaults(func=cmd_demo)
+    return p
+
+
+def _set_threads(n):
+    if n is None:
+        return
+    import numba
+
+    if n < 1 or n > numba.config.NUMBA_NUM_THREADS:
+        raise SystemExit(f"shipwave: --threads {n} is not possible here: choose 1..{numba.config.NUMBA_NUM_THREADS} "
+                         "(set NUMBA_NUM_THREADS before starting to allow more).")
+    numba.set_num_threads(n)
+
+
+def _load(scene, scale, t_end, sets):
+    from .config import SceneError, load_scene, parse_override
+
+    overrides = {}
+    try:
+        for s in sets:
+            k, v = parse_override(s)
+            overrides[k] = v
+        if t_end is not None:
+            overrides["run.t_end"] = t_end
+        return load_scene(scene, scale=scale, overrides=overrides)
+    except SceneError as exc:
+        print(f"shipwave: {exc}", file=sys.stderr)
+        raise SystemExit(2)
+
+
+def run_scene(cfg, out, quiet=False):
+    """Run a loaded scene configuration; returns the run record."""
+    from solver import Simulation
+
+    from .scenes import build_scene
+
+    scene = build_scene(cfg)
+    sim = Simulation(
+        scene,
+        t_end=cfg.run.t_end,
+        out_dir=Path(out),
+        snapshot_interval=cfg.run.snapshot_interval,
+        diagnostics_interval=cfg.run.diagnostics_interval,
+        progress_interval_s=0 if quiet else cfg.run.progress_interval_s,
+        extra_record={"scene_file": str(cfg.source), "scene_config": cfg.to_dict()},
+    )
+    if not quiet:
+        print(f"shipwave: {cfg.name}: {scene.fluid.n} fluid particles, dx = {scene.dx:g} m, "
+              f"h = {scene.h:g} m, c0 = {scene.eos.c0:.4g} m/s, t_end = {cfg.run.t_end:g} s -> {out}", flush=True)
+    return sim.run()
+
+
+def cmd_run(args):
+    _set_threads(args.threads)
+    cfg = _load(args.scene, args.scale, args.t_end, args.set)
+    rec = run_scene(cfg, args.out, quiet=args.quiet)
+    return _report(rec, args.out)
+
+
+def _report(rec, out):
+    if rec["status"] == "completed":
+        print(f"shipwave: completed {rec['steps']} steps in {rec['wall_time_s']:.1f} s; results in {out} "
+              f"(open {Path(out) / 'particles.xdmf'} in ParaView)")
+        return 0
+    print(f"shipwave: run {rec['status']}: {rec['error']} (details in {Path(out) / 'run.json'})", file=sys.stderr)
+    return 3 if rec["status"] == "failed" else 130
+
+
+def cmd_demo(args):
+    from .demo import run_demo
+
+    _set_threads(args.threads)
+    return run_demo(Path(args.out), scale=args.scale)
+
+
+def main(argv=None) -> int:
+    args = _parser().parse_args(argv)
+    return args.func(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

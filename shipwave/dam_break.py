@@ -1,0 +1,88 @@
+r"""Dam-break surge front against Martin & Moyce (1952).
+
+Scaling (data README in ``shipwave/data/martin_moyce1952``): column of width
+``a`` and height ``2a`` (n^2 = 2) against the back wall at ``x = x_wall``;
+dimensionless time :math:`T = t\sqrt{2g/a}` and front :math:`Z = x_{front}/a`
+measured from the back wall.  The simulated front is the largest particle
+``x`` plus ``dx/2`` (the particle's half spacing; this gives Z = 1 at T = 0).
+"""
+import json
+import math
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+SERIES = ("martin_moyce1952_n2_2_a1.125in_surge.txt", "martin_moyce1952_n2_2_a2.25in_surge.txt")
+
+
+def load_martin_moyce():
+    """Both digitised series as a dict name -> (T, Z) arrays."""
+    out = {}
+    base = resources.files("shipwave") / "data" / "martin_moyce1952"
+    for name in SERIES:
+        data = np.loadtxt(str(base / name), comments="#")
+        out[name.split("_surge")[0]] = (data[:, 0], data[:, 1])
+    return out
+
+
+def front_from_snapshots(out_dir, dx, x_wall=0.0):
+    """Surge-front position x_front(t) [m] from every particle snapshot of a run."""
+    import h5py
+
+    times, fronts = [], []
+    for path in sorted(Path(out_dir, "snapshots").glob("particles_*.h5")):
+        with h5py.File(path, "r") as f:
+            times.append(float(f.attrs["time"]))
+            fronts.append(float(f["position"][:, 0].max()) + 0.5 * dx - x_wall)
+    order = np.argsort(times)
+    return np.asarray(times)[order], np.asarray(fronts)[order]
+
+
+def front_error(t, x_front, a, g=9.81, z_max=None):
+    """RMS of Z_sim - Z_exp over the digitised points inside the simulated time range.
+
+    Points with Z_exp > ``z_max`` (e.g. when the far wall is near) are left out.
+    Returns a dict with the RMS, the number of points and the per-series RMS.
+    """
+    T = t * math.sqrt(2 * g / a)
+    Z = x_front / a
+    res, per = [], {}
+    for name, (Te, Ze) in load_martin_moyce().items():
+        keep = (Te <= T.max()) & (Te >= T.min())
+        if z_max is not None:
+            keep &= Ze <= z_max
+        d = np.interp(Te[keep], T, Z) - Ze[keep]
+        per[name] = float(np.sqrt(np.mean(d**2))) if d.size else None
+        res.append(d)
+    d = np.concatenate(res)
+    return {"rms_Z": float(np.sqrt(np.mean(d**2))) if d.size else None, "n_points": int(d.size),
+            "rms_Z_per_series": per}
+
+
+def plot_front(curves, path, a, g=9.81, title="Dam-break surge front"):
+    """Figure of Z(T) for several runs (``curves``: label -> (t, x_front)) over the experiment."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    for (name, (Te, Ze)), mk in zip(load_martin_moyce().items(), ("o", "s")):
+        ax.plot(Te, Ze, mk, mfc="none", color="k", label=f"Martin & Moyce 1952 ({name.split('_')[-1]})")
+    for label, (t, xf) in curves.items():
+        ax.plot(t * math.sqrt(2 * g / a), xf / a, "-", label=label)
+    ax.set_xlabel(r"$T = t\sqrt{2g/a}$")
+    ax.set_ylabel(r"$Z = x_{front}/a$")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def write_metrics(path, metrics):
+    from solver.io import write_json_atomic
+
+    write_json_atomic(path, metrics)

@@ -1,0 +1,70 @@
+"""Translate a validated scene file (:class:`shipwave.config.SceneConfig`) into a solver Scene.
+
+This is the only place where configuration meets the solver: it picks the
+terms the file names (absent physics is not assembled) and lays out the
+initial particles.
+"""
+import math
+
+import numpy as np
+
+from solver import Scene, concatenate, hydrostatic_block
+from solver.boundaries import MirrorWalls, WallPlane
+from solver.kernels import get_kernel
+from solver.terms import (AntuonoDensityDiffusion, ArtificialViscosity, Continuity, Gravity, LinearEOS,
+                          MolteniColagrossiDensityDiffusion, PressureGradient)
+
+_DIFFUSION = {
+    "antuono": AntuonoDensityDiffusion,
+    "molteni_colagrossi": MolteniColagrossiDensityDiffusion,
+}
+
+
+def terms_for(cfg):
+    """Pair and body terms named by the scene's numerics and physics."""
+    num, phys = cfg.numerics, cfg.physics
+    pair = [Continuity()]
+    if num.density_diffusion != "none" and num.delta > 0:
+        pair.append(_DIFFUSION[num.density_diffusion](num.delta))
+    pair.append(PressureGradient())
+    if num.alpha > 0:
+        pair.append(ArtificialViscosity(num.alpha))
+    body = [Gravity(tuple(phys.gravity))] if any(g != 0.0 for g in phys.gravity) else []
+    return pair, body
+
+
+def build_scene(cfg) -> Scene:
+    """Solver scene for a scene configuration (SI units throughout)."""
+    num, phys = cfg.numerics, cfg.physics
+    kernel = get_kernel(num.kernel)
+    h = num.h_over_dx * num.dx
+    g_abs = math.sqrt(sum(g * g for g in phys.gravity))
+    eos = LinearEOS(phys.c0, phys.rho0)
+    blocks, first = [], 0
+    for b in cfg.fluid:
+        blk = hydrostatic_block(np.array(b.min), np.array(b.max), num.dx, phys.rho0, phys.c0, g_abs, first_id=first)
+        first += blk.n
+        blocks.append(blk)
+    fluid = concatenate(blocks)
+    walls = None
+    if cfg.walls:
+        walls = MirrorWalls([WallPlane.of(w.axis, w.side, w.position) for w in cfg.walls], phys.gravity)
+    pair, body = terms_for(cfg)
+    return Scene(
+        name=cfg.name,
+        fluid=fluid,
+        kernel=kernel,
+        h=h,
+        dx=num.dx,
+        eos=eos,
+        pair_terms=pair,
+        body_terms=body,
+        walls=walls,
+        gravity=tuple(phys.gravity),
+        domain_lo=np.array(cfg.domain.min, dtype=float),
+        domain_hi=np.array(cfg.domain.max, dtype=float),
+        cfl=num.cfl,
+        skin=num.neighbour_skin * kernel.support * h,
+        density_bound=num.density_bound,
+        description=cfg.to_dict(),
+    )
