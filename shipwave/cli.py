@@ -39,8 +39,9 @@ def _set_threads(n):
     import numba
 
     if n < 1 or n > numba.config.NUMBA_NUM_THREADS:
-        raise SystemExit(f"shipwave: --threads {n} is not possible here: choose 1..{numba.config.NUMBA_NUM_THREADS} "
-                         "(set NUMBA_NUM_THREADS before starting to allow more).")
+        print(f"shipwave: --threads {n} is not possible here: choose 1..{numba.config.NUMBA_NUM_THREADS} "
+              "(set NUMBA_NUM_THREADS before starting to allow more).", file=sys.stderr)
+        raise SystemExit(2)
     numba.set_num_threads(n)
 
 
@@ -82,8 +83,18 @@ def run_scene(cfg, out, quiet=False):
     return sim.run()
 
 
+def _check_out(out):
+    p = Path(out)
+    for q in (p, *p.parents):
+        if q.exists() and not q.is_dir():
+            print(f"shipwave: --out {out}: {q} exists and is not a folder. Fix: give a new or existing folder "
+                  "for the results, e.g. --out results/myrun.", file=sys.stderr)
+            raise SystemExit(2)
+
+
 def cmd_run(args):
     _set_threads(args.threads)
+    _check_out(args.out)
     cfg = _load(args.scene, args.scale, args.t_end, args.set)
     rec = run_scene(cfg, args.out, quiet=args.quiet)
     return _report(rec, args.out)

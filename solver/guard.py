@@ -7,6 +7,7 @@ class BlowUpError(RuntimeError):
 
     def __init__(self, step, time, cause, ids):
         self.step, self.time, self.cause = step, time, cause
+        self.all_ids = ids
         self.ids = [int(i) for i in ids[:10]]
         more = "" if len(ids) <= 10 else f" (and {len(ids) - 10} more)"
         super().__init__(
@@ -16,8 +17,20 @@ class BlowUpError(RuntimeError):
         )
 
 
-def check_state(step, time, fluid, rho0, density_bound, walls, domain_lo, domain_hi):
-    """Raise :class:`BlowUpError` if the state is not finite, too compressed or outside the domain."""
+def check_state(step, time, fluid, rho0, density_bound, walls, domain_lo, domain_hi, initial=False):
+    """Raise :class:`BlowUpError` if the state is not finite, too compressed or outside the domain.
+
+    With ``initial=True`` the message says that the *initial* layout is at fault (e.g. a sound speed
+    so low that the hydrostatic start already exceeds the density bound)."""
+    try:
+        _check(step, time, fluid, rho0, density_bound, walls, domain_lo, domain_hi)
+    except BlowUpError as exc:
+        if initial:
+            raise BlowUpError(step, time, "the initial state already fails the check: " + exc.cause, exc.all_ids)
+        raise
+
+
+def _check(step, time, fluid, rho0, density_bound, walls, domain_lo, domain_hi):
     finite = np.isfinite(fluid.x).all(axis=1) & np.isfinite(fluid.v).all(axis=1) & np.isfinite(fluid.rho)
     if not finite.all():
         raise BlowUpError(step, time, "non-finite position, velocity or density (NaN/inf)", fluid.id[~finite])

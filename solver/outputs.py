@@ -19,6 +19,7 @@ class NullOutputs:
 
     def __init__(self, sim):
         self.sim = sim
+        self.last_snapshot_step = None
 
     def start(self):
         pass
@@ -27,7 +28,8 @@ class NullOutputs:
         self.sim.history.append(row)
 
     def snapshot(self, step, time, fields, label=None):
-        pass
+        if label is None:
+            self.last_snapshot_step = step
 
     def progress(self, wall_s):
         pass
@@ -69,6 +71,7 @@ class RunOutputs(NullOutputs):
             self._rows_since_flush = 0
 
     def snapshot(self, step, time, fields, label=None):
+        super().snapshot(step, time, fields, label)
         writer = self.snapshots if label is None else self._last_good_writer()
         writer.write(step, time, fields)
         self.table.flush()
@@ -83,7 +86,7 @@ class RunOutputs(NullOutputs):
         frac = sim.time / sim.t_end
         eta = wall_s * (1.0 - frac) / frac if frac > 0 else float("nan")
         print(f"step {sim.step:7d}  t = {sim.time:.5g} s ({100 * frac:5.1f} %)  dt = {sim.dt:.3e} s "
-              f"[{sim.limiter}]  wall {wall_s:7.1f} s  ETA {eta:7.1f} s", file=self.stream, flush=True)
+              f"[{sim.limiter}]  wall {wall_s:7.1f} s  ETA {eta:7.1f} s", file=self.stream or sys.stdout, flush=True)
 
     def message(self, text):
         print(text, file=sys.stderr, flush=True)

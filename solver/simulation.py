@@ -36,7 +36,7 @@ class Simulation:
     """
 
     def __init__(self, scene, t_end, out_dir=None, snapshot_interval=None, diagnostics_interval=0.0,
-                 progress_interval_s=5.0, stream=sys.stdout, extra_record=None):
+                 progress_interval_s=5.0, stream=None, extra_record=None):
         self.scene = scene
         self.t_end = float(t_end)
         self.fluid = scene.fluid.copy()
@@ -47,13 +47,15 @@ class Simulation:
         self.dt = 0.0
         self.rebuilds = 0
         self.wall_corrections = 0  # no-penetration safeguard activations (see MirrorWalls)
+        self.timers = {"sort": 0.0, "steps": 0.0}  # wall seconds; RHS phases in rhs.timers
         self.out_dir = Path(out_dir) if out_dir is not None else None
         self.snapshot_interval = snapshot_interval if snapshot_interval else self.t_end / 20.0
         self.diagnostics_interval = float(diagnostics_interval)
         self.progress_interval_s = progress_interval_s
-        self.stream = stream
+        self.stream = stream  # None: the sys.stdout of the moment of printing
         self.extra_record = extra_record or {}
         self.history = []  # diagnostics rows kept in memory as well
+        self.callbacks = []  # [interval_s, fn(sim), next_time]
         self._writers = None
 
     # ------------------------------------------------------------------ neighbours
@@ -65,7 +67,9 @@ class Simulation:
             if 2.0 * (rhs.max_displacement(self.fluid.x) + 1.5 * dt_estimate * u_max) < rhs.skin:
                 return
         if reorder:
+            t0 = wallclock.perf_counter()
             self._sort_by_cell()
+            self.timers["sort"] += wallclock.perf_counter() - t0
         rhs.rebuild(self.fluid.x, self.fluid.v, self.fluid.rho, self.fluid.m)
         self.rebuilds += 1
 
@@ -87,6 +91,7 @@ class Simulation:
     def advance(self, dt_max: float = math.inf) -> float:
         """One RK4 step of at most ``dt_max``; returns the step taken."""
         s = self.scene
+        t0 = wallclock.perf_counter()
         self._maybe_rebuild(reorder=True, dt_estimate=self.dt)
         self.integrator.first_stage(self.fluid, self.rhs)
         dt, self.limiter = stable_dt(s.h, s.eos.c0, s.cfl, max_norm(self.fluid.v), max_norm(self.integrator.acc))
@@ -96,8 +101,19 @@ class Simulation:
             self.wall_corrections += s.walls.enforce_no_penetration(self.fluid.x, self.fluid.v, 0.25 * s.dx)
         self.time += dt
         self.step += 1
+        self.timers["steps"] += wallclock.perf_counter() - t0
         self.dt = dt
         return dt
+
+    def add_callback(self, fn, interval: float) -> None:
+        """Call ``fn(sim)`` every ``interval`` simulated seconds (and at the start and the end)."""
+        self.callbacks.append([float(interval), fn, self.time])
+
+    def _run_callbacks(self, eps, final=False) -> None:
+        for cb in self.callbacks:
+            if self.time >= cb[2] - eps or final:
+                cb[1](self)
+                cb[2] = self.time + cb[0]
 
     # ------------------------------------------------------------------ the loop
     def run(self) -> dict:
@@ -114,6 +130,8 @@ class Simulation:
         last_good = None
         status, error = "completed", None
         try:
+            check_state(self.step, self.time, self.fluid, s_rho0(self), self.scene.density_bound,
+                        self.scene.walls, self.scene.domain_lo, self.scene.domain_hi, initial=True)
             while True:
                 if self.time >= next_diag - eps:
                     w.diagnostics(self._measure())
@@ -122,7 +140,13 @@ class Simulation:
                     w.snapshot(self.step, self.time, self._fields())
                     next_snap += self.snapshot_interval
                 if self.time >= self.t_end - eps:
+                    if not self.history or self.history[-1]["step"] != self.step:
+                        w.diagnostics(self._measure())  # the final state is always in the table
+                    if w.last_snapshot_step != self.step:
+                        w.snapshot(self.step, self.time, self._fields())  # and in a snapshot
+                    self._run_callbacks(eps, final=True)
                     break
+                self._run_callbacks(eps)
                 last_good = (self.step, self.time, self.fluid.copy())
                 self.advance(dt_max=min(next_snap, self.t_end) - self.time)
                 check_state(self.step, self.time, self.fluid, s_rho0(self), self.scene.density_bound,
@@ -133,6 +157,8 @@ class Simulation:
             if last_good is not None:
                 step, t, good = last_good
                 w.snapshot(step, t, self._fields(good), label="last_good")
+            elif w.last_snapshot_step is None:
+                w.snapshot(self.step, self.time, self._fields())  # the faulty initial layout, for inspection
             w.message(error)
         except KeyboardInterrupt:
             status, error = "interrupted", "interrupted by the user (Ctrl-C)"

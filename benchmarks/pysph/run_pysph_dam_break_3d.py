@@ -67,6 +67,36 @@ def stat_delta(a, b):
     }
 
 
+def interference(a, b, own_cpu_seconds):
+    """Share of the machine's CPU capacity, between two /proc/stat samples,
+    that was stolen by the hypervisor or used by processes other than ours."""
+    d = {k: b[k] - a[k] for k in a}
+    total = sum(d[k] for k in ['user', 'nice', 'system', 'idle', 'iowait',
+                               'irq', 'softirq', 'steal'])
+    busy = sum(d[k] for k in ['user', 'nice', 'system', 'irq', 'softirq'])
+    own = own_cpu_seconds * os.sysconf('SC_CLK_TCK')
+    foreign = max(0.0, busy - own)
+    if total <= 0:
+        return 0.0, 0.0
+    return d['steal'] / total, foreign / total
+
+
+def wait_for_quiet(max_wait, threshold=0.10, probe=2.0):
+    """Wait (at most max_wait s) until other processes + steal use less than
+    `threshold` of the machine over a `probe`-second window."""
+    t0 = time.perf_counter()
+    while True:
+        a = read_proc_stat_cpu()
+        time.sleep(probe)
+        b = read_proc_stat_cpu()
+        st, fo = interference(a, b, 0.0)
+        waited = time.perf_counter() - t0
+        if st + fo < threshold or waited >= max_wait:
+            return {'waited_seconds': waited, 'steal_fraction': st,
+                    'foreign_busy_fraction': fo,
+                    'quiet': st + fo < threshold}
+
+
 def app_argv(args):
     return ['--openmp', '--dx', repr(args.dx), '--max-steps',
             str(args.steps), '--disable-output', '-q',
@@ -224,9 +254,37 @@ def worker(args):
         return orig_ca(*a, **kw)
     integ.compute_accelerations = counting_ca
 
+    # Time spent in the (serial) NNPS update, via a thin proxy around the
+    # integrator's NNPS object (the acceleration evals keep the real one).
+    nnps_time = [0.0]
+
+    class NNPSProxy(object):
+        def __init__(self, obj):
+            self.__dict__['_obj'] = obj
+
+        def update(self):
+            t = time.perf_counter()
+            r = self._obj.update()
+            nnps_time[0] += time.perf_counter() - t
+            return r
+
+        def __getattr__(self, name):
+            return getattr(self._obj, name)
+
+    real_nnps = integ.nnps
+    integ.nnps = NNPSProxy(real_nnps)
+
     stamps = []
-    solver.add_pre_step_callback(lambda s: stamps.append(
-        ('pre', time.perf_counter())))
+    steal = []
+    nnps_marks = []
+
+    def pre_step(s):
+        st = read_proc_stat_cpu()
+        steal.append((st, time.process_time()))
+        nnps_marks.append(nnps_time[0])
+        stamps.append(('pre', time.perf_counter()))
+
+    solver.add_pre_step_callback(pre_step)
     solver.add_post_step_callback(lambda s: stamps.append(
         ('post', time.perf_counter())))
 
@@ -242,6 +300,13 @@ def worker(args):
     loop = [pre[k + 1] - pre[k] for k in range(nsteps - 1)]
     integ_only = [post[k] - pre[k] for k in range(nsteps)]
     w = args.warmup
+    intf = [interference(steal[k][0], steal[k + 1][0],
+                         steal[k + 1][1] - steal[k][1])
+            for k in range(nsteps - 1)]
+    steal_frac = [x[0] for x in intf]
+    foreign_frac = [x[1] for x in intf]
+    nnps_step = [nnps_marks[k + 1] - nnps_marks[k] for k in range(nsteps - 1)]
+    integ.nnps = real_nnps
     res = {
         'pysph_version': pysph.__version__,
         'omp_num_threads': os.environ.get('OMP_NUM_THREADS'),
@@ -251,6 +316,9 @@ def worker(args):
         'warmup_steps_dropped': w,
         'step_seconds_loop': loop[w:],
         'step_seconds_integrator': integ_only[w:],
+        'step_steal_fraction': steal_frac[w:],
+        'step_foreign_busy_fraction': foreign_frac[w:],
+        'step_seconds_nnps_update': nnps_step[w:],
         'acceleration_evals_per_step': n_eval[0] / nsteps,
         'dt_final': float(solver.dt),
         't_final': float(solver.t),
@@ -292,6 +360,7 @@ def launch(args, threads, count, log, steps=None):
     if count:
         cmd.append('--count')
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    quiet = wait_for_quiet(args.max_wait_quiet)
     s0 = read_proc_stat_cpu()
     t0 = time.perf_counter()
     with open(log, 'a') as lf:
@@ -306,6 +375,7 @@ def launch(args, threads, count, log, steps=None):
     os.unlink(out)
     res['process_wall_seconds'] = wall
     res['proc_stat'] = stat_delta(s0, s1)
+    res['quiet_check_before_run'] = quiet
     return res
 
 
@@ -319,14 +389,18 @@ def parent(args):
     # timed runs uniform).  This run also does the neighbour counting.
     print('compile / count run ...', flush=True)
     ref = launch(args, max(args.threads), True, log, steps=COUNT_STEPS)
-    runs = {}
-    for t in args.threads:
-        runs[t] = []
-        for rep in range(args.reps):
+    runs = {t: [] for t in args.threads}
+    # Interleave thread counts so that slow phases of a noisy host (CPU steal)
+    # hit both alike.
+    for rep in range(args.reps):
+        for t in args.threads:
             r = launch(args, t, False, log)
             med = statistics.median(r['step_seconds_loop'])
-            print('threads=%d rep=%d median step %.4f s (steal %.2f%%)'
-                  % (t, rep, med, 100 * r['proc_stat']['steal_fraction']),
+            print('threads=%d rep=%d median step %.4f s (steal %.2f%%, '
+                  'other procs %.1f%%, nnps update %.3f s/step)'
+                  % (t, rep, med, 100 * r['proc_stat']['steal_fraction'],
+                     100 * statistics.median(r['step_foreign_busy_fraction']),
+                     statistics.median(r['step_seconds_nnps_update'])),
                   flush=True)
             runs[t].append(r)
 
@@ -342,6 +416,11 @@ def parent(args):
         imeds = [statistics.median(r['step_seconds_integrator']) for r in rs]
         sps = statistics.median(meds)
         st = [r['proc_stat'] for r in rs]
+        pooled = [(d, f + g) for r in rs for d, f, g in zip(
+            r['step_seconds_loop'], r['step_steal_fraction'],
+            r['step_foreign_busy_fraction'])]
+        low = [d for d, f in pooled if f < args.low_steal]
+        nn = [statistics.median(r['step_seconds_nnps_update']) for r in rs]
         results[str(t)] = {
             'omp_num_threads': t,
             'seconds_per_step_median': sps,
@@ -349,6 +428,23 @@ def parent(args):
             'seconds_per_step_integrator_only_median': statistics.median(
                 imeds),
             'pair_evaluations_per_second': pairs_per_step / sps,
+            'seconds_per_step_min_of_repetition_medians': min(meds),
+            'pair_evaluations_per_second_best_repetition':
+                pairs_per_step / min(meds),
+            'low_steal_steps': {
+                'threshold_steal_fraction': args.low_steal,
+                'n_steps': len(low),
+                'n_steps_total': len(pooled),
+                'seconds_per_step_median': statistics.median(low)
+                if low else None,
+                'pair_evaluations_per_second':
+                    pairs_per_step / statistics.median(low) if low else None,
+                'note': 'steps (pooled over repetitions) during which '
+                        'steal + CPU used by other processes was below the '
+                        'threshold share of the whole machine (2 cores); a '
+                        'less noise-sensitive estimate',
+            },
+            'nnps_update_seconds_per_step_median': statistics.median(nn),
             'particle_steps_per_second': (sum(n.values()) / sps),
             'fluid_particle_steps_per_second': n['fluid'] / sps,
             'setup_seconds_per_repetition': [r['setup_seconds'] for r in rs],
@@ -442,7 +538,9 @@ def parent(args):
                            COUNT_STEPS, args.warmup)),
         'results_by_threads': results,
         'raw_runs': {str(t): [{k: r[k] for k in (
-            'step_seconds_loop', 'setup_seconds', 'solve_seconds',
+            'step_seconds_loop', 'step_steal_fraction',
+            'step_foreign_busy_fraction', 'quiet_check_before_run',
+            'step_seconds_nnps_update', 'setup_seconds', 'solve_seconds',
             'process_wall_seconds', 'proc_stat', 'dt_final', 't_final')}
             for r in rs] for t, rs in runs.items()},
     }
@@ -450,7 +548,8 @@ def parent(args):
     with open(args.out, 'w') as f:
         json.dump(out, f, indent=1)
     print(json.dumps({t: {k: v[k] for k in (
-        'seconds_per_step_median', 'pair_evaluations_per_second')}
+        'seconds_per_step_median', 'pair_evaluations_per_second',
+        'seconds_per_step_min_of_repetition_medians', 'low_steal_steps')}
         for t, v in results.items()}, indent=1))
     print('pairs per step:', pairs_per_step, ' written', args.out)
 
@@ -475,7 +574,14 @@ def main():
                    help='time steps per timed run (default 20)')
     p.add_argument('--warmup', type=int, default=3,
                    help='leading steps dropped from the timing')
-    p.add_argument('--reps', type=int, default=3)
+    p.add_argument('--reps', type=int, default=4)
+    p.add_argument('--low-steal', type=float, default=0.05,
+                   help='steal + foreign-CPU fraction below which a step '
+                        'counts in the extra low_steal_steps estimate')
+    p.add_argument('--max-wait-quiet', type=float, default=60.0,
+                   help='before each run wait up to this many seconds for '
+                        'the machine to be quiet (other processes + steal '
+                        '< 10%%)')
     p.add_argument('--threads', type=int, nargs='+', default=[1, 2])
     p.add_argument('--out', default=DEFAULT_OUT)
     p.add_argument('--worker', action='store_true', help=argparse.SUPPRESS)

@@ -26,12 +26,14 @@ class Kernel:
     sigma: float
     value: Callable
     grad_factor: Callable
+    value_exact: Callable  # closed form (the hot-loop versions may be tabulated)
+    grad_factor_exact: Callable
 
 
-GAUSSIAN = Kernel("gaussian", gaussian.SUPPORT, gaussian.SIGMA, gaussian.value, gaussian.grad_factor)
-WENDLAND_C2 = Kernel(
-    "wendland_c2", wendland_c2.SUPPORT, wendland_c2.SIGMA, wendland_c2.value, wendland_c2.grad_factor
-)
+GAUSSIAN = Kernel("gaussian", gaussian.SUPPORT, gaussian.SIGMA, gaussian.value, gaussian.grad_factor,
+                  gaussian.value_exact, gaussian.grad_factor_exact)
+WENDLAND_C2 = Kernel("wendland_c2", wendland_c2.SUPPORT, wendland_c2.SIGMA, wendland_c2.value,
+                     wendland_c2.grad_factor, wendland_c2.value, wendland_c2.grad_factor)
 
 KERNELS = {k.name: k for k in (GAUSSIAN, WENDLAND_C2)}
 

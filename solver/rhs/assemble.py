@@ -1,4 +1,5 @@
 """Assemble pass 1 / pass 2 for a scene and evaluate them on a stage state."""
+import time
 from functools import lru_cache
 
 import numpy as np
@@ -58,11 +59,13 @@ class RightHandSide:
         self.table = None
         self.x_build = None
         self.pairs_evaluated = 0  # pair interactions inside the support, both passes
+        self.timers = {"neighbours": 0.0, "ghosts_and_eos": 0.0, "pass1": 0.0, "pass2": 0.0}
         self.fallback_count = 0
 
     # ------------------------------------------------------------------ neighbours
     def rebuild(self, x_fluid: np.ndarray, v, rho, m) -> None:
         """Choose the ghosts and build the neighbour table for the current positions."""
+        t0 = time.perf_counter()
         n = x_fluid.shape[0]
         reach = self.radius + self.skin
         self.n_ghost = self.walls.select(x_fluid, reach) if self.walls is not None else 0
@@ -72,6 +75,7 @@ class RightHandSide:
         width = int(4.18879 * (reach * self.inv_h) ** 3 * (self.h / self._dx_hint) ** 3 * 1.25) + 16
         self.table = build_table(self.x[:n], self.x, reach, width_hint=width)
         self.x_build = x_fluid.copy()
+        self.timers["neighbours"] += time.perf_counter() - t0
 
     def max_displacement(self, x_fluid: np.ndarray) -> float:
         """Largest distance a fluid particle moved since the last rebuild [m]."""
@@ -113,20 +117,26 @@ class RightHandSide:
     # ------------------------------------------------------------------ evaluation
     def __call__(self, x, v, rho, m, drho_out, acc_out) -> None:
         """Evaluate the rates for the stage state ``(x, v, rho)`` into the output arrays."""
+        t0 = time.perf_counter()
         self._load(x, v, rho, m)
         n = self.n_fluid
         r2max = self.radius * self.radius
         t = self.table
+        t1 = time.perf_counter()
+        self.timers["ghosts_and_eos"] += t1 - t0
         if self.needs_gradient:
             self._grad_pass(n, self.x, self.rho, self.V, t.index, t.count, self.inv_h, r2max,
                             self.grad, self.lam, self.fallback)
             self.fallback_count = int(self.fallback.sum())
             if self.walls is not None and self.n_ghost:
                 self.walls.update_gradient(n, self.eos.c0, self.rho, self.grad)
+        t2 = time.perf_counter()
+        self.timers["pass1"] += t2 - t1
         self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.count,
                          self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs)
         # pass 1 visits the same pairs as pass 2: count them for each pass that ran
         self.pairs_evaluated += int(self.npairs.sum()) * (2 if self.needs_gradient else 1)
+        self.timers["pass2"] += time.perf_counter() - t2
 
     def memory_bytes(self) -> int:
         """Bytes held by the particle arrays and the neighbour table."""

@@ -13,8 +13,11 @@ from solver.particles import lattice_block
 def test_normalisation_by_quadrature(name):
     k = get_kernel(name)
     h = 0.7
-    val, _ = quad(lambda r: 4 * math.pi * r * r * k.value(r * r, 1 / h), 0, k.support * h, limit=200)
+    val, _ = quad(lambda r: 4 * math.pi * r * r * k.value_exact(r * r, 1 / h), 0, k.support * h, limit=200)
     assert abs(val - 1.0) < 1e-9
+    # the hot-loop version (tabulated for the Gaussian) to its interpolation accuracy
+    val, _ = quad(lambda r: 4 * math.pi * r * r * k.value(r * r, 1 / h), 0, k.support * h, limit=400)
+    assert abs(val - 1.0) < 1e-6
 
 
 @pytest.mark.parametrize("name", ["gaussian", "wendland_c2"])
@@ -24,8 +27,9 @@ def test_gradient_factor_is_derivative(name):
     h = 1.0
     for r in np.linspace(0.05, 0.97 * k.support, 25):
         e = 1e-6
-        dw = (k.value((r + e) ** 2, 1 / h) - k.value((r - e) ** 2, 1 / h)) / (2 * e)
-        assert k.grad_factor(r * r, 1 / h) * r == pytest.approx(dw, rel=1e-6, abs=1e-10)
+        dw = (k.value_exact((r + e) ** 2, 1 / h) - k.value_exact((r - e) ** 2, 1 / h)) / (2 * e)
+        assert k.grad_factor_exact(r * r, 1 / h) * r == pytest.approx(dw, rel=1e-6, abs=1e-10)
+        assert k.grad_factor(r * r, 1 / h) * r == pytest.approx(dw, rel=2e-6, abs=1e-10)
 
 
 def test_gaussian_constant():
@@ -43,8 +47,22 @@ def test_lattice_sums(h_over_dx, shepard, bxx, neighbours):
     r = pts - centre
     r2 = (r * r).sum(axis=1)
     inside = r2 < (k.support * h) ** 2
-    w = np.array([k.value(q, 1 / h) for q in r2[inside]])
-    f = np.array([k.grad_factor(q, 1 / h) for q in r2[inside]])
+    w = np.array([k.value_exact(q, 1 / h) for q in r2[inside]])
+    f = np.array([k.grad_factor_exact(q, 1 / h) for q in r2[inside]])
     assert inside.sum() == neighbours
     assert w.sum() * dx**3 == pytest.approx(shepard, abs=1e-4)
     assert -(f * r[inside, 0] ** 2).sum() * dx**3 == pytest.approx(bxx, abs=1e-3)
+
+
+def test_gaussian_table_matches_closed_form():
+    from solver.kernels import gaussian
+
+    h = 0.013
+    r = np.linspace(0, 3 * h * 0.99999, 20001)
+    f_tab = np.array([gaussian.grad_factor(q * q, 1 / h) for q in r])
+    f_ex = np.array([gaussian.grad_factor_exact(q * q, 1 / h) for q in r])
+    w_tab = np.array([gaussian.value(q * q, 1 / h) for q in r])
+    w_ex = np.array([gaussian.value_exact(q * q, 1 / h) for q in r])
+    assert np.abs(f_tab - f_ex).max() < 7e-7 * np.abs(f_ex).max()
+    assert np.all(np.abs(f_tab - f_ex) <= 7e-7 * np.abs(f_ex) + 1e-300)  # relative, point by point
+    assert np.abs(w_tab - w_ex).max() < 7e-7 * w_ex.max()
