@@ -5,7 +5,7 @@ Cells are numbered ``c = ix + nx*(iy + ny*iz)`` so that the three cells
 sort their particles form one contiguous slice, and a 27-cell search is nine
 slice scans.  Points on a cell face belong to the upper cell (floor); the
 grid has one spare layer of cells on every side, so no bounds test is needed
-in the scan.
+in the scan (two layers for the half-radius cells of :mod:`.verlet`).
 """
 from dataclasses import dataclass
 
@@ -23,16 +23,16 @@ class CellGrid:
     shape: tuple  # (nx, ny, nz) including the spare layers
 
     @staticmethod
-    def covering(points: np.ndarray, cell_size: float, extra: np.ndarray = None) -> "CellGrid":
-        """Grid with cells of ``cell_size`` covering ``points`` (and ``extra``) plus one spare layer per side."""
+    def covering(points: np.ndarray, cell_size: float, extra: np.ndarray = None, spare: int = 1) -> "CellGrid":
+        """Grid with cells of ``cell_size`` covering ``points`` (and ``extra``) plus ``spare`` layers per side."""
         lo = points.min(axis=0)
         hi = points.max(axis=0)
         if extra is not None and len(extra):
             lo = np.minimum(lo, extra.min(axis=0))
             hi = np.maximum(hi, extra.max(axis=0))
-        lo = lo - cell_size
-        hi = hi + cell_size
-        shape = tuple(int(n) for n in np.floor((hi - lo) / cell_size).astype(np.int64) + 2)
+        lo = lo - spare * cell_size
+        hi = hi + spare * cell_size
+        shape = tuple(int(n) for n in np.floor((hi - lo) / cell_size).astype(np.int64) + 1 + spare)
         return CellGrid(lo, float(cell_size), shape)
 
     @property

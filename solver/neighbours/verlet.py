@@ -4,7 +4,11 @@ Each destination particle ``i`` gets a row of ``width`` int32 slots holding the
 indices ``j`` of all source points with ``|x_i - x_j| < R + skin`` (self
 included: its pair terms vanish because ``r_ij = 0``).  One parallel pass
 fills the rows directly; the rare row that overflows is reported and the table
-is rebuilt wider, so no count pass is needed.  Cell size is ``R + skin``.
+is rebuilt wider, so no count pass is needed.
+
+Cells are half the search radius: the scan covers the 5 x 5 x 5 block of cells
+around the particle (25 contiguous x-rows), i.e. 15.6 (R+s)^3 of volume instead
+of the 27 (R+s)^3 of radius-sized cells -- 1.7x fewer candidates to reject.
 """
 from dataclasses import dataclass
 
@@ -42,11 +46,11 @@ def _fill(x_dest, xs, order, start, origin, inv_size, nx, ny, r2max, index, coun
         iy = int((yi - origin[1]) * inv_size)
         iz = int((zi - origin[2]) * inv_size)
         n = 0
-        for dz in range(-1, 2):
-            for dy in range(-1, 2):
+        for dz in range(-2, 3):
+            for dy in range(-2, 3):
                 row = nx * ((iy + dy) + ny * (iz + dz))
-                k0 = start[row + ix - 1]
-                k1 = start[row + ix + 2]
+                k0 = start[row + ix - 2]
+                k1 = start[row + ix + 3]
                 for k in range(k0, k1):
                     ddx = xi - xs[k, 0]
                     ddy = yi - xs[k, 1]
@@ -67,7 +71,7 @@ def build_table(x_dest: np.ndarray, x_src: np.ndarray, radius: float, width_hint
     ``width_hint`` is the expected maximum count (e.g. from the lattice
     estimate); the table grows automatically if a row needs more.
     """
-    grid = CellGrid.covering(x_src, radius, extra=x_dest)
+    grid = CellGrid.covering(x_src, 0.5 * radius, extra=x_dest, spare=2)
     start, order, xs = bin_particles(x_src, grid)
     width = max(int(width_hint), 8)
     while True:

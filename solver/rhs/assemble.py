@@ -71,8 +71,12 @@ class RightHandSide:
         self.n_ghost = self.walls.select(x_fluid, reach) if self.walls is not None else 0
         self._allocate(n, self.n_ghost)
         self._load(x_fluid, v, rho, m)
-        # lattice estimate of the neighbour count within R + skin, plus a margin for compression
-        width = int(4.18879 * (reach * self.inv_h) ** 3 * (self.h / self._dx_hint) ** 3 * 1.25) + 16
+        # row width: the previous build's largest row plus 5 %, or first the lattice estimate of the
+        # count within R + skin (the table widens itself if a row overflows)
+        if self.table is not None:
+            width = int(self.table.count.max() * 1.05) + 8
+        else:
+            width = int(4.18879 * (reach / self._dx_hint) ** 3 * 1.05) + 8
         self.table = build_table(self.x[:n], self.x, reach, width_hint=width)
         self.x_build = x_fluid.copy()
         self.timers["neighbours"] += time.perf_counter() - t0

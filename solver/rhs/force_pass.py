@@ -17,6 +17,8 @@ def make_force_pass(grad_factor, pair, body):
             xi = x[i, 0]
             yi = x[i, 1]
             zi = x[i, 2]
+            rhoi = rho[i]
+            si = (v[i, 0], v[i, 1], v[i, 2], rhoi, p[i], grad[i, 0], grad[i, 1], grad[i, 2])
             d = 0.0
             ax = 0.0
             ay = 0.0
@@ -31,8 +33,8 @@ def make_force_pass(grad_factor, pair, body):
                 if r2 >= r2max or r2 == 0.0:
                     continue
                 n += 1
-                F = grad_factor(r2, inv_h)
-                c0, c1, c2, c3 = pair(i, j, rx, ry, rz, r2, F, V[j], v, rho, p, grad, par)
+                FV = grad_factor(r2, inv_h) * V[j]
+                c0, c1, c2, c3 = pair(j, rx, ry, rz, r2, FV, si, v, rho, p, grad, par)
                 d += c0
                 ax += c1
                 ay += c2
@@ -40,9 +42,10 @@ def make_force_pass(grad_factor, pair, body):
             b0, b1, b2 = body(i, x, v, par)
             npairs[i] = n
             drho[i] = d
-            acc[i, 0] = ax + b0
-            acc[i, 1] = ay + b1
-            acc[i, 2] = az + b2
+            inv_rho = 1.0 / rhoi
+            acc[i, 0] = ax * inv_rho + b0
+            acc[i, 1] = ay * inv_rho + b1
+            acc[i, 2] = az * inv_rho + b2
 
     return force_pass
 
@@ -51,7 +54,7 @@ def fuse_pairs(pairs):
     """Fold pair functions into one that returns the sum of their contributions."""
     if not pairs:
         @njit(inline="always")
-        def none(i, j, rx, ry, rz, r2, F, Vj, v, rho, p, grad, par):
+        def none(j, rx, ry, rz, r2, FV, si, v, rho, p, grad, par):
             return 0.0, 0.0, 0.0, 0.0
 
         return none
@@ -63,9 +66,9 @@ def fuse_pairs(pairs):
 
 def _add_pairs(f, g):
     @njit(inline="always")
-    def both(i, j, rx, ry, rz, r2, F, Vj, v, rho, p, grad, par):
-        a0, a1, a2, a3 = f(i, j, rx, ry, rz, r2, F, Vj, v, rho, p, grad, par)
-        b0, b1, b2, b3 = g(i, j, rx, ry, rz, r2, F, Vj, v, rho, p, grad, par)
+    def both(j, rx, ry, rz, r2, FV, si, v, rho, p, grad, par):
+        a0, a1, a2, a3 = f(j, rx, ry, rz, r2, FV, si, v, rho, p, grad, par)
+        b0, b1, b2, b3 = g(j, rx, ry, rz, r2, FV, si, v, rho, p, grad, par)
         return a0 + b0, a1 + b1, a2 + b2, a3 + b3
 
     return both

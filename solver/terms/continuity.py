@@ -23,9 +23,9 @@ class Continuity:
     @cached_factory
     def make_pair(offset):
         @njit(**JIT_INLINE)
-        def pair(i, j, rx, ry, rz, r2, F, Vj, v, rho, p, grad, par):
-            # (u_j - u_i) . grad_i W_ij with grad_i W_ij = F r_ij
-            du_dot_r = (v[j, 0] - v[i, 0]) * rx + (v[j, 1] - v[i, 1]) * ry + (v[j, 2] - v[i, 2]) * rz
-            return -rho[i] * F * du_dot_r * Vj, 0.0, 0.0, 0.0
+        def pair(j, rx, ry, rz, r2, FV, si, v, rho, p, grad, par):
+            # (u_j - u_i) . grad_i W_ij V_j with grad_i W_ij = F r_ij
+            du_dot_r = (v[j, 0] - si[0]) * rx + (v[j, 1] - si[1]) * ry + (v[j, 2] - si[2]) * rz
+            return -si[3] * FV * du_dot_r, 0.0, 0.0, 0.0
 
         return pair

@@ -36,10 +36,10 @@ class AntuonoDensityDiffusion:
     @cached_factory
     def make_pair(offset):
         @njit(**JIT_INLINE)
-        def pair(i, j, rx, ry, rz, r2, F, Vj, v, rho, p, grad, par):
-            # (<grad rho>_i + <grad rho>_j) . grad_i W_ij
-            gsum = (grad[i, 0] + grad[j, 0]) * rx + (grad[i, 1] + grad[j, 1]) * ry + (grad[i, 2] + grad[j, 2]) * rz
-            return par[offset] * F * (-2.0 * (rho[j] - rho[i]) - gsum) * Vj, 0.0, 0.0, 0.0
+        def pair(j, rx, ry, rz, r2, FV, si, v, rho, p, grad, par):
+            # (<grad rho>_i + <grad rho>_j) . r_ij
+            gsum = (si[5] + grad[j, 0]) * rx + (si[6] + grad[j, 1]) * ry + (si[7] + grad[j, 2]) * rz
+            return par[offset] * FV * (-2.0 * (rho[j] - si[3]) - gsum), 0.0, 0.0, 0.0
 
         return pair
 
@@ -58,7 +58,7 @@ class MolteniColagrossiDensityDiffusion:
     @cached_factory
     def make_pair(offset):
         @njit(**JIT_INLINE)
-        def pair(i, j, rx, ry, rz, r2, F, Vj, v, rho, p, grad, par):
-            return -2.0 * par[offset] * F * (rho[j] - rho[i]) * Vj, 0.0, 0.0, 0.0
+        def pair(j, rx, ry, rz, r2, FV, si, v, rho, p, grad, par):
+            return -2.0 * par[offset] * FV * (rho[j] - si[3]), 0.0, 0.0, 0.0
 
         return pair

@@ -24,8 +24,9 @@ class PressureGradient:
     @cached_factory
     def make_pair(offset):
         @njit(**JIT_INLINE)
-        def pair(i, j, rx, ry, rz, r2, F, Vj, v, rho, p, grad, par):
-            s = -(p[i] + p[j]) * F * Vj / rho[i]
+        def pair(j, rx, ry, rz, r2, FV, si, v, rho, p, grad, par):
+            # force density; the pass divides the sum by rho_i once
+            s = -(si[4] + p[j]) * FV
             return 0.0, s * rx, s * ry, s * rz
 
         return pair

@@ -32,10 +32,10 @@ class ArtificialViscosity:
     @cached_factory
     def make_pair(offset):
         @njit(**JIT_INLINE)
-        def pair(i, j, rx, ry, rz, r2, F, Vj, v, rho, p, grad, par):
-            # pi_ij = (u_j - u_i) . r_ji / r^2 = -(u_j - u_i) . r_ij / r^2
-            pi_ij = -((v[j, 0] - v[i, 0]) * rx + (v[j, 1] - v[i, 1]) * ry + (v[j, 2] - v[i, 2]) * rz) / r2
-            s = par[offset] * pi_ij * F * Vj / rho[i]
+        def pair(j, rx, ry, rz, r2, FV, si, v, rho, p, grad, par):
+            # pi_ij = (u_j - u_i) . r_ji / r^2 = -(u_j - u_i) . r_ij / r^2; force density (divided by rho_i later)
+            pi_ij = -((v[j, 0] - si[0]) * rx + (v[j, 1] - si[1]) * ry + (v[j, 2] - si[2]) * rz) / r2
+            s = par[offset] * pi_ij * FV
             return 0.0, s * rx, s * ry, s * rz
 
         return pair

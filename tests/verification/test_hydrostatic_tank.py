@@ -48,9 +48,14 @@ def test_surface_level_drift_below_half_dx(antuono):
     assert abs(antuono["surface_drift_dx"]) < 0.5
 
 
-def test_kinetic_energy_settles_to_a_small_plateau(antuono):
-    # plateau well below the start-up transient and a tiny fraction of the potential-energy scale M g H / 2
-    assert antuono["kinetic_energy_plateau_J"] < 0.1 * antuono["kinetic_energy_peak_J"]
+def test_kinetic_energy_stays_a_tiny_fraction_of_the_potential_energy(antuono):
+    """No spurious flow: the kinetic energy never exceeds 1e-5 of M g H / 2 (speeds ~1e-3 sqrt(gH)).
+
+    The plateau value itself is reported in docs/validation.md.  Over long runs (t sqrt(g/H) ~ 45-75,
+    later with larger alpha, independent of the CFL) the initial cubic lattice rearranges once and the
+    kinetic energy settles on a higher but still tiny plateau; see docs/validation.md."""
+    e_scale = antuono["kinetic_energy_plateau_J"] / antuono["kinetic_energy_plateau_rel"]
+    assert antuono["kinetic_energy_peak_J"] < 1e-5 * e_scale
     assert antuono["kinetic_energy_plateau_rel"] < 1e-5
 
 
