@@ -10,7 +10,8 @@ For each thread count: one warm-up run (JIT compilation excluded), then
 * pair evaluations per second of the fused right-hand side: (i, j) visits inside the
   support, pass 1 and pass 2 each counted, divided by the time spent in the two passes;
 * particle-RHS/s (particles x RHS evaluations / RHS time), particle-steps/s;
-* share of the step spent in neighbour search (cell sort + table build + ghost selection);
+* share of the step spent in neighbour search (cell sort + table build + ghost selection), with the
+  table rebuilt every step as in a developed dam break (``--reuse-table`` measures reuse instead);
 * memory per particle (particle arrays, neighbour table, integrator buffers; also peak RSS);
 * simulated-time throughput: particles x (simulated time / (h/c0)) per wall second;
 * CPU steal time seen during the runs (/proc/stat), since this machine is shared.
@@ -36,7 +37,7 @@ def cpu_times():
     return sum(v), v[7] if len(v) > 7 else 0  # total jiffies, steal jiffies
 
 
-def one_run(dx, steps, skin=None):
+def one_run(dx, steps, skin=None, rebuild_every_step=True):
     from shipwave.config import load_scene
     from shipwave.scenes import build_scene
     from solver import Simulation
@@ -47,6 +48,10 @@ def one_run(dx, steps, skin=None):
     cfg = load_scene(SCENE, overrides=over)
     scene = build_scene(cfg)
     sim = Simulation(scene, t_end=10.0, progress_interval_s=0)
+    # A dam break starts at rest, so the first steps would hardly rebuild the table; in the developed
+    # flow the fastest particles move ~0.14 h per step (CFL 1.5, Mach 0.1), more than half the skin,
+    # so the table is rebuilt (and the particles re-sorted) every step: measure that.
+    sim.rebuild_every_step = rebuild_every_step
     tot0, st0 = cpu_times()
     t0 = time.perf_counter()
     for _ in range(steps):
@@ -89,7 +94,11 @@ def main(argv=None):
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--skin", type=float, default=None, help="neighbour skin as a fraction of the support")
+    ap.add_argument("--reuse-table", action="store_true", help="rebuild only when a particle moved > skin/2")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "dam_break_3d.json"))
+    ap.add_argument("--with-pysph", action="store_true",
+                    help="also run PySPH's dam_break_3d in this run (needs benchmarks/.venv-pysph: "
+                         "bash benchmarks/pysph/setup_venv.sh) and report both side by side")
     args = ap.parse_args(argv)
     import numba
 
@@ -97,7 +106,7 @@ def main(argv=None):
     for nt in args.threads:
         numba.set_num_threads(nt)
         one_run(args.dx, 2, args.skin)  # warm-up: compilation and first-touch allocation
-        runs = [one_run(args.dx, args.steps, args.skin) for _ in range(args.repeats)]
+        runs = [one_run(args.dx, args.steps, args.skin, not args.reuse_table) for _ in range(args.repeats)]
         med = {k: statistics.median(r[k] for r in runs) for k in runs[0] if isinstance(runs[0][k], (int, float))}
         med["timers_s"] = runs[0]["timers_s"]
         med["repeats"] = [{k: r[k] for k in ("step_s", "pairs_per_s", "steal_fraction")} for r in runs]
@@ -107,12 +116,15 @@ def main(argv=None):
         "command": "python " + " ".join([os.path.relpath(__file__, ROOT)] + (argv or sys.argv[1:])),
         "dx": args.dx,
         "skin_fraction": args.skin,
+        "table_rebuilt_every_step": not args.reuse_table,
         "machine": {"cpus": os.cpu_count(), "processor": platform.processor(), "python": platform.python_version(),
                     "numba": numba.__version__},
         "peak_rss_bytes": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024,
         "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
         "threads": results,
     }
+    if args.with_pysph:
+        out["pysph"] = run_pysph(args.threads)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(out, indent=2))
     print("| threads | particles | neighbours | Mpairs/s | particle-RHS/s | particle-steps/s | neighbour share | "
@@ -123,7 +135,35 @@ def main(argv=None):
               f"{r['particle_rhs_per_s']:.3g} | {r['particle_steps_per_s']:.3g} | "
               f"{100 * r['neighbour_search_share']:.0f} % | {r['bytes_per_particle']:.0f} | "
               f"{r['simulated_time_throughput']:.3g} | {100 * r['steal_fraction']:.1f} % |")
+    if "pysph" in out:
+        print("\n| threads | shipwave Mpairs/s | PySPH Mpairs/s | ratio |\n|---|---|---|---|")
+        for nt, r in results.items():
+            ps = out["pysph"].get(nt)
+            if ps:
+                print(f"| {nt} | {r['pairs_per_s'] / 1e6:.1f} | {ps / 1e6:.1f} | {r['pairs_per_s'] / ps:.1f} |")
     return 0
+
+
+def run_pysph(threads):
+    """Run benchmarks/pysph/run_pysph_dam_break_3d.py in its own venv; pair evaluations/s per thread count."""
+    import subprocess
+
+    py = ROOT / "benchmarks" / ".venv-pysph" / "bin" / "python"
+    if not py.exists():
+        raise SystemExit("--with-pysph: benchmarks/.venv-pysph is missing; create it with "
+                         "'bash benchmarks/pysph/setup_venv.sh' (about 7 minutes).")
+    res = ROOT / "benchmarks" / "results" / "pysph_dam_break_3d.json"
+    subprocess.run([str(py), str(ROOT / "benchmarks" / "pysph" / "run_pysph_dam_break_3d.py"), "--reps", "3",
+                    "--threads", *map(str, threads), "--out", str(res)], check=True)
+    data = json.loads(res.read_text())
+    return {k: v for k, v in _pysph_rates(data).items()}
+
+
+def _pysph_rates(data):
+    out = {}
+    for nt, r in data["results_by_threads"].items():
+        out[str(nt)] = r["pair_evaluations_per_second"]  # median over repetitions
+    return out
 
 
 if __name__ == "__main__":

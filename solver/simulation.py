@@ -47,6 +47,7 @@ class Simulation:
         self.dt = 0.0
         self.rebuilds = 0
         self.wall_corrections = 0  # no-penetration safeguard activations (see MirrorWalls)
+        self.rebuild_every_step = False  # benchmarks: the cost of a flow that moves > skin/2 per step
         self.timers = {"sort": 0.0, "steps": 0.0}  # wall seconds; RHS phases in rhs.timers
         self.out_dir = Path(out_dir) if out_dir is not None else None
         self.snapshot_interval = snapshot_interval if snapshot_interval else self.t_end / 20.0
@@ -61,7 +62,7 @@ class Simulation:
     # ------------------------------------------------------------------ neighbours
     def _maybe_rebuild(self, reorder: bool, dt_estimate: float = 0.0) -> None:
         rhs = self.rhs
-        if rhs.table is not None:
+        if rhs.table is not None and not self.rebuild_every_step:
             u_max = max_norm(self.fluid.v)
             # the table stays valid while every particle moved less than skin/2
             if 2.0 * (rhs.max_displacement(self.fluid.x) + 1.5 * dt_estimate * u_max) < rhs.skin:

@@ -1,8 +1,9 @@
 """Hydrostatic tank verification: delta-SPH with and without the renormalised gradient.
 
-Usage (from the repository root; ~10 min on 2 cores at the default scale 1, dx = 0.01 m):
+Usage (from the repository root; ~10 min on 2 cores at the default scale 1, dx = 0.01 m,
+0.1 x 0.1 m footprint, 2000 particles):
 
-    python validation/hydrostatic_tank/run.py --out results/validation/hydrostatic_tank [--scale S]
+    python validation/hydrostatic_tank/run.py --out results/validation/hydrostatic_tank [--scale S] [--footprint L]
 
 Runs ``config/cases/hydrostatic_tank.yaml`` twice -- Antuono density diffusion
 (renormalised gradient) and Molteni-Colagrossi (no gradient) -- to
@@ -21,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[2]
 SCENE = ROOT / "config" / "cases" / "hydrostatic_tank.yaml"
 
 
-def run_variant(diffusion, scale, t_end=None):
+def run_variant(diffusion, scale, t_end=None, footprint=None):
     from shipwave.config import load_scene
     from shipwave.hydrostatic import surface_level, tank_metrics
     from shipwave.scenes import build_scene
@@ -30,6 +31,9 @@ def run_variant(diffusion, scale, t_end=None):
     over = {"numerics.density_diffusion": diffusion}
     if t_end is not None:
         over["run.t_end"] = t_end
+    if footprint is not None:  # mirror walls make the horizontal size irrelevant for still water
+        over["domain.max"] = [footprint, footprint, 0.25]
+        over["fluid.0.box.max"] = [footprint, footprint, 0.2]
     cfg = load_scene(SCENE, scale=scale, overrides=over)
     scene = build_scene(cfg)
     sim = Simulation(scene, t_end=cfg.run.t_end, diagnostics_interval=cfg.run.t_end / 400, progress_interval_s=0)
@@ -50,12 +54,13 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default="results/validation/hydrostatic_tank")
     ap.add_argument("--scale", type=float, default=1.0)
+    ap.add_argument("--footprint", type=float, default=0.1, help="tank length = width [m] (scene: 0.2)")
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     results, curves = {}, {}
     for diffusion in ("antuono", "molteni_colagrossi"):
-        m, hist, levels = run_variant(diffusion, args.scale)
+        m, hist, levels = run_variant(diffusion, args.scale, footprint=args.footprint)
         results[diffusion] = m
         curves[diffusion] = (hist, levels)
         print(f"{diffusion}: bottom p error {100 * m['bottom_pressure_rel_error']:+.3f} %, surface drift "
