@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from conftest import evaluate, make_rhs, particles
+from sph_testing import evaluate, make_rhs, particles
 from solver.particles import lattice_block
 from solver.terms import (AntuonoDensityDiffusion, ArtificialViscosity, Continuity, MolteniColagrossiDensityDiffusion,
                           PressureGradient)

@@ -1,6 +1,5 @@
-"""Shared test helpers: small particle sets and a bare right-hand side."""
+"""Helpers for the solver unit tests: small particle sets and a bare right-hand side."""
 import numpy as np
-import pytest
 
 from solver.kernels import get_kernel
 from solver.particles import FluidParticles, lattice_block
@@ -33,9 +32,3 @@ def evaluate(rhs, p):
     acc = np.zeros((p.n, 3))
     rhs(p.x, p.v, p.rho, p.m, drho, acc)
     return drho, acc
-
-
-@pytest.fixture
-def cube_lattice():
-    """A 12^3 lattice of spacing 0.01 m (free surface on all sides)."""
-    return lattice_block(np.zeros(3), np.full(3, 0.12), 0.01)

@@ -1,0 +1,121 @@
+"""Micro-benchmark of the hot loops on a jittered lattice: table build, pass 1, pass 2, per skin.
+
+    python benchmarks/bench_passes.py [--n-side 40] [--skins 0.0 0.05 0.1] [--threads 1 2] [--repeats 5]
+
+A cube of n_side^3 particles (spacing dx = 0.01 m, +-5 % jitter, sorted by cell),
+Gaussian kernel at h/dx = 1.33, the four delta-SPH terms of the seed.  For each
+Verlet skin (fraction of the support radius) and thread count it reports the
+median time of the table build, of pass 1 and of pass 2, the pair evaluations per
+second of each pass (pairs inside the support), and the candidates per pair that
+the skin costs.  Also the cost of one scalar ``exp`` (why the Gaussian is tabulated).
+"""
+import argparse
+import json
+import math
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numba
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def median_time(fn, repeats):
+    fn()
+    ts = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t0)
+    return statistics.median(ts)
+
+
+@numba.njit(fastmath=True)
+def _exp_loop(m):
+    s = 0.0
+    for k in range(m):
+        s += math.exp(-k * 1e-9)
+    return s
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--n-side", type=int, default=40)
+    ap.add_argument("--skins", type=float, nargs="+", default=[0.0, 0.05, 0.1])
+    ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "passes.json"))
+    args = ap.parse_args(argv)
+
+    from solver.kernels import get_kernel
+    from solver.neighbours import CellGrid, build_table, cell_order
+    from solver.particles import lattice_block
+    from solver.rhs.force_pass import fuse_bodies, fuse_pairs, make_force_pass
+    from solver.rhs.gradient_pass import make_gradient_pass
+    from solver.terms import AntuonoDensityDiffusion, ArtificialViscosity, Continuity, PressureGradient
+    from solver.terms._base import Constants
+
+    dx = 0.01
+    h = 1.33 * dx
+    k = get_kernel("gaussian")
+    R = k.support * h
+    x = lattice_block(np.zeros(3), np.full(3, args.n_side * dx), dx)
+    rng = np.random.default_rng(0)
+    x += rng.uniform(-0.05, 0.05, x.shape) * dx
+    _, _, order = cell_order(x, CellGrid.covering(x, R))
+    x = np.ascontiguousarray(x[order])
+    n = len(x)
+    V = np.full(n, dx**3)
+    v = rng.normal(size=(n, 3))
+    rho = 1000 + rng.normal(size=n)
+    p = 400.0 * (rho - 1000)
+    grad = rng.normal(size=(n, 3))
+    c = Constants(h, 20.0, 1000.0)
+    terms = [Continuity(), AntuonoDensityDiffusion(0.1), PressureGradient(), ArtificialViscosity(0.01)]
+    pairs, par = [], []
+    for t in terms:
+        pairs.append(type(t).make_pair(len(par)))
+        par += t.param_values(c)
+    par = np.array(par + [0.0])
+    fp = make_force_pass(k.grad_factor, fuse_pairs(pairs), fuse_bodies([]))
+    gp = make_gradient_pass(k.grad_factor)
+    drho, acc = np.zeros(n), np.zeros((n, 3))
+    npairs, lam, fb, g2 = np.zeros(n, dtype=np.int64), np.zeros(n), np.zeros(n, dtype=np.int8), np.zeros((n, 3))
+    _exp_loop(10)
+    t0 = time.perf_counter()
+    _exp_loop(10**8)
+    exp_ns = (time.perf_counter() - t0) / 1e8 * 1e9
+    rows = []
+    for nt in args.threads:
+        numba.set_num_threads(nt)
+        for skin in args.skins:
+            reach = R * (1 + skin)
+            tb = median_time(lambda: build_table(x, x, reach, width_hint=400), args.repeats)
+            tab = build_table(x, x, reach, width_hint=400)
+            t2 = median_time(lambda: fp(n, x, v, rho, p, V, grad, tab.index, tab.count, 1 / h, R * R, par,
+                                        drho, acc, npairs), args.repeats)
+            t1 = median_time(lambda: gp(n, x, rho, V, tab.index, tab.count, 1 / h, R * R, g2, lam, fb), args.repeats)
+            P = int(npairs.sum())
+            rows.append({"threads": nt, "skin": skin, "n": n, "pairs_per_particle": P / n,
+                         "candidates_per_pair": tab.n_entries / P, "build_s": tb, "pass1_s": t1, "pass2_s": t2,
+                         "pass1_Mpairs_s": P / t1 / 1e6, "pass2_Mpairs_s": P / t2 / 1e6,
+                         "both_passes_Mpairs_s": 2 * P / (t1 + t2) / 1e6,
+                         "table_bytes_per_particle": tab.nbytes() / n})
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(json.dumps({"command": "python benchmarks/bench_passes.py " + " ".join(argv or sys.argv[1:]),
+                                          "scalar_exp_ns": exp_ns, "rows": rows}, indent=2))
+    print(f"scalar exp: {exp_ns:.1f} ns;  n = {n}, pairs/particle = {rows[0]['pairs_per_particle']:.0f}")
+    print("| threads | skin | candidates/pair | build [s] | pass 1 [Mpairs/s] | pass 2 [Mpairs/s] | both [Mpairs/s] | table B/particle |")
+    print("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {r['threads']} | {r['skin']:.2f} | {r['candidates_per_pair']:.2f} | {r['build_s']:.3f} | "
+              f"{r['pass1_Mpairs_s']:.0f} | {r['pass2_Mpairs_s']:.0f} | {r['both_passes_Mpairs_s']:.0f} | "
+              f"{r['table_bytes_per_particle']:.0f} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
