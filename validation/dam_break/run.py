@@ -82,6 +82,8 @@ def main(argv=None):
         levels = args.a_over_dx or ([10, 20, 40] if case == "quasi2d" else [10, 15, 20])
         for n in levels:
             m, fr = run_one(case, n, args.threads)
+            m["front_t_s"] = fr[:, 0].tolist()
+            m["front_x_m"] = fr[:, 1].tolist()
             rows.append(m)
             curves[f"{case} a/dx = {n}"] = (fr[:, 0], fr[:, 1])
             print(f"{case} a/dx={n}: N={m['n_particles']} wall={m['wall_time_s']:.0f} s rms_Z={m['rms_Z']:.3f} "
@@ -92,10 +94,32 @@ def main(argv=None):
     for m in rows:
         table.append(f"| {m['case']} | {m['a_over_dx']} | {m['dx_m']:.4g} | {m['n_particles']} | {m['steps']} | "
                      f"{m['wall_time_s']:.0f} | {m['core_seconds']:.0f} | {m['rms_Z']:.3f} |")
+    table += ["", "Self-convergence: RMS of Z between successive resolutions on the experimental T points", ""]
+    for case in args.cases:
+        rs = [r for r in rows if r["case"] == case]
+        for coarse, fine in zip(rs, rs[1:]):
+            table.append(f"- {case}: a/dx {coarse['a_over_dx']} vs {fine['a_over_dx']}: "
+                         f"{self_difference(coarse, fine):.3f}")
     (out / "error_vs_runtime.md").write_text("\n".join(table) + "\n")
     plot_error_vs_runtime(rows, out / "error_vs_runtime.png")
     print("\n".join(table))
     return 0
+
+
+def self_difference(a, b):
+    """RMS difference of Z between two runs at the experimental T points (Z_exp <= 5)."""
+    from shipwave.dam_break import load_martin_moyce
+
+    k = math.sqrt(2 * 9.81 / A)
+    d = []
+    for Te, Ze in load_martin_moyce().values():
+        ta, tb = np.array(a["front_t_s"]) * k, np.array(b["front_t_s"]) * k
+        keep = (Ze <= 5.0) & (Te <= min(ta.max(), tb.max()))
+        za = np.interp(Te[keep], ta, np.array(a["front_x_m"]) / A)
+        zb = np.interp(Te[keep], tb, np.array(b["front_x_m"]) / A)
+        d.append(za - zb)
+    d = np.concatenate(d)
+    return float(np.sqrt(np.mean(d**2)))
 
 
 def plot_error_vs_runtime(rows, path):
