@@ -93,8 +93,9 @@ def main(argv=None):
         numba.set_num_threads(nt)
         for skin in args.skins:
             reach = R * (1 + skin)
-            tb = median_time(lambda: build_table(x, x, reach, width_hint=400), args.repeats)
-            tab = build_table(x, x, reach, width_hint=400)
+            width = int(build_table(x, x, reach, width_hint=400).count.max() * 1.05) + 8  # as the solver does
+            tb = median_time(lambda: build_table(x, x, reach, width_hint=width), args.repeats)
+            tab = build_table(x, x, reach, width_hint=width)
             t2 = median_time(lambda: fp(n, x, v, rho, p, V, grad, tab.index, tab.count, 1 / h, R * R, par,
                                         drho, acc, npairs), args.repeats)
             t1 = median_time(lambda: gp(n, x, rho, V, tab.index, tab.count, 1 / h, R * R, g2, lam, fb), args.repeats)

@@ -70,8 +70,13 @@ def plot_front(curves, path, a, g=9.81, title="Dam-break surge front"):
     fig, ax = plt.subplots(figsize=(6, 4.2))
     for (name, (Te, Ze)), mk in zip(load_martin_moyce().items(), ("o", "s")):
         ax.plot(Te, Ze, mk, mfc="none", color="k", label=f"Martin & Moyce 1952 ({name.split('_')[-1]})")
+    t_max, z_max = 0.0, 0.0
     for label, (t, xf) in curves.items():
         ax.plot(t * math.sqrt(2 * g / a), xf / a, "-", label=label)
+        t_max = max(t_max, float(t.max()) * math.sqrt(2 * g / a))
+        z_max = max(z_max, float(xf.max()) / a)
+    ax.set_xlim(0, t_max + 0.5)  # the experiment goes on far beyond the simulated window
+    ax.set_ylim(0.8, z_max + 1.0)
     ax.set_xlabel(r"$T = t\sqrt{2g/a}$")
     ax.set_ylabel(r"$Z = x_{front}/a$")
     ax.set_title(title)

@@ -45,7 +45,7 @@ numerics:                          # required section
   density_diffusion: antuono       # antuono | molteni_colagrossi | none; default antuono
   delta: 0.1                       # density diffusion coefficient, >= 0; default 0.1
   alpha: 0.01                      # artificial viscosity, >= 0; default 0.01
-  neighbour_skin: 0.1              # Verlet skin / kernel support radius, [0, 1]; default 0.1
+  neighbour_skin: 0.05             # Verlet skin / kernel support radius, [0, 1]; default 0.05
   density_bound: 0.2               # stop if max |rho - rho0|/rho0 exceeds this, (0, 1]; default 0.2
 
 run:                               # required section

@@ -214,8 +214,8 @@ properties:
         type: number
         minimum: 0
         maximum: 1
-        default: 0.1
-        description: "Verlet-list skin as a fraction of the kernel support radius, in [0, 1]. Default 0.1."
+        default: 0.05
+        description: "Verlet-list skin as a fraction of the kernel support radius, in [0, 1]. Default 0.05 (measured in docs/performance.md: as fast as 0.1 in a developed dam break, faster in slow flows, 0.25 kB less per particle)."
         x-fix: "give a fraction between 0 and 1"
         examples: [0.1]
       density_bound:

@@ -89,6 +89,7 @@ def plot(curves, results, path):
         a1.semilogy(t, [max(r["kinetic_energy"], 1e-30) for r in hist], label=name)
         lt = np.array(levels)
         a2.plot(lt[:, 0] * scale_t, (lt[:, 1] - results[name]["surface_level_initial_m"]) / dx, label=name)
+    a1.set_ylim(bottom=1e-10)  # the first record (t = 0) is exactly zero
     a1.set_xlabel(r"$t\sqrt{g/H}$"); a1.set_ylabel("kinetic energy [J]"); a1.grid(alpha=0.3); a1.legend()
     a2.set_xlabel(r"$t\sqrt{g/H}$"); a2.set_ylabel(r"surface level drift / $\Delta x$"); a2.grid(alpha=0.3)
     a2.legend()
