@@ -15,3 +15,13 @@ class Constants:
 def cached_factory(fn):
     """Cache a ``make_pair(offset)`` factory so equal scenes share compiled code."""
     return staticmethod(lru_cache(maxsize=None)(fn))
+
+
+class PairTerm:
+    """Defaults of a pair term: no parameters, no need for the renormalised gradient (pass 1)."""
+
+    n_params = 0
+    needs_gradient = False
+
+    def param_values(self, c: Constants):
+        return []

@@ -7,18 +7,12 @@ Units: kg m^-3 s^-1.  Reference: Antuono et al. (2010) CPC 181:532.
 from dataclasses import dataclass
 
 from .._jit import JIT_INLINE, njit
-from ._base import Constants, cached_factory
+from ._base import PairTerm, cached_factory
 
 
 @dataclass(frozen=True)
-class Continuity:
+class Continuity(PairTerm):
     """Density rate from the SPH velocity divergence."""
-
-    n_params = 0
-    needs_gradient = False
-
-    def param_values(self, c: Constants):
-        return []
 
     @cached_factory
     def make_pair(offset):

@@ -19,19 +19,25 @@ With :math:`\nabla_iW_{ij}=F\mathbf r_{ij}` the first part is
 from dataclasses import dataclass
 
 from .._jit import JIT_INLINE, njit
-from ._base import Constants, cached_factory
+from ._base import Constants, PairTerm, cached_factory
 
 
 @dataclass(frozen=True)
-class AntuonoDensityDiffusion:
-    """delta-term with the renormalised density gradient; ``delta`` dimensionless (0.1)."""
+class _DeltaTerm(PairTerm):
+    """Shared coefficient of the delta-terms: par[offset] = delta h c0 [m^2/s]."""
 
     delta: float = 0.1
     n_params = 1
-    needs_gradient = True
 
     def param_values(self, c: Constants):
         return [self.delta * c.h * c.c0]
+
+
+@dataclass(frozen=True)
+class AntuonoDensityDiffusion(_DeltaTerm):
+    """delta-term with the renormalised density gradient; ``delta`` dimensionless (0.1)."""
+
+    needs_gradient = True
 
     @cached_factory
     def make_pair(offset):
@@ -45,15 +51,8 @@ class AntuonoDensityDiffusion:
 
 
 @dataclass(frozen=True)
-class MolteniColagrossiDensityDiffusion:
+class MolteniColagrossiDensityDiffusion(_DeltaTerm):
     """delta-term without the gradient correction (not hydrostatically neutral)."""
-
-    delta: float = 0.1
-    n_params = 1
-    needs_gradient = False
-
-    def param_values(self, c: Constants):
-        return [self.delta * c.h * c.c0]
 
     @cached_factory
     def make_pair(offset):

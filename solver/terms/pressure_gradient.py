@@ -8,18 +8,12 @@ so total linear momentum is conserved to round-off.  Units: m s^-2.
 from dataclasses import dataclass
 
 from .._jit import JIT_INLINE, njit
-from ._base import Constants, cached_factory
+from ._base import PairTerm, cached_factory
 
 
 @dataclass(frozen=True)
-class PressureGradient:
+class PressureGradient(PairTerm):
     """Symmetric pressure-gradient force."""
-
-    n_params = 0
-    needs_gradient = False
-
-    def param_values(self, c: Constants):
-        return []
 
     @cached_factory
     def make_pair(offset):

@@ -11,16 +11,15 @@ Equivalent kinematic viscosity :math:`\nu = \alpha h c_0/10` in 3D
 from dataclasses import dataclass
 
 from .._jit import JIT_INLINE, njit
-from ._base import Constants, cached_factory
+from ._base import Constants, PairTerm, cached_factory
 
 
 @dataclass(frozen=True)
-class ArtificialViscosity:
+class ArtificialViscosity(PairTerm):
     """alpha-term; ``alpha`` dimensionless (0.01 in the seed)."""
 
     alpha: float = 0.01
     n_params = 1
-    needs_gradient = False
 
     def param_values(self, c: Constants):
         return [self.alpha * c.h * c.c0 * c.rho0]
