@@ -1,10 +1,10 @@
 """The default demo: a quasi-2D dam break compared with Martin & Moyce (1952).
 
-Runs ``config/cases/dam_break_quasi2d.yaml`` (shipped inside the package as
-well), then writes ``front.png`` (surge front against the experiment) and
+Runs ``config/cases/dam_break_quasi2d.yaml`` of the repository checkout
+(the README installs the package editable from it), then writes ``front.png`` (surge front against the experiment) and
 ``metrics.json`` next to the particle snapshots, and prints where they are.
 """
-from importlib import resources
+import sys
 from pathlib import Path
 
 from .dam_break import front_error, front_from_snapshots, plot_front, write_metrics
@@ -14,9 +14,12 @@ COLUMN_WIDTH = 0.1  # m, a of config/cases/dam_break_quasi2d.yaml
 
 def demo_scene_path() -> Path:
     repo = Path(__file__).resolve().parents[1] / "config" / "cases" / "dam_break_quasi2d.yaml"
-    if repo.exists():
-        return repo
-    return Path(str(resources.files("shipwave") / "cases" / "dam_break_quasi2d.yaml"))
+    if not repo.exists():
+        print(f"shipwave demo: the scene {repo} is not there: the demo runs from a repository checkout "
+              "installed with 'pip install -e .'. Fix: clone the repository and install it editable, or "
+              "run 'shipwave run SCENE.yaml --out DIR' with a scene file of your own.", file=sys.stderr)
+        raise SystemExit(2)
+    return repo
 
 
 def run_demo(out: Path, scale: float = 1.0) -> int:

@@ -33,6 +33,14 @@ class FluidParticles:
     def copy(self) -> "FluidParticles":
         return FluidParticles(self.x.copy(), self.v.copy(), self.rho.copy(), self.m.copy(), self.id.copy())
 
+    def copy_into(self, other) -> "FluidParticles":
+        """Copy this state into ``other`` (reusing its arrays when the sizes match); returns the copy."""
+        if other is None or other.n != self.n:
+            return self.copy()
+        for name in ("x", "v", "rho", "m", "id"):
+            np.copyto(getattr(other, name), getattr(self, name))
+        return other
+
 
 def lattice_block(lo, hi, dx) -> np.ndarray:
     """Cubic-lattice points filling the box [lo, hi] with spacing dx, first plane at lo + dx/2."""

@@ -56,12 +56,8 @@ class Scene:
         return Constants(h=self.h, c0=self.eos.c0, rho0=self.eos.rho0)
 
     def build_rhs(self) -> RightHandSide:
-        rhs = RightHandSide(
-            self.kernel, self.h, self.pair_terms, self.body_terms, self.eos, self.constants,
-            walls=self.walls, skin=self.skin,
-        )
-        rhs.set_spacing_hint(self.dx)
-        return rhs
+        return RightHandSide(self.kernel, self.h, self.pair_terms, self.body_terms, self.eos, self.constants,
+                             walls=self.walls, skin=self.skin, dx=self.dx)
 
     def summary(self) -> dict:
         """Short JSON-able description for run.json."""
@@ -76,6 +72,6 @@ class Scene:
             "rho0": self.eos.rho0,
             "cfl": self.cfl,
             "skin": self.skin,
-            "terms": [type(t).__name__ + repr(t)[len(type(t).__name__):] for t in self.pair_terms + self.body_terms],
+            "terms": [repr(t) for t in self.pair_terms + self.body_terms],
             "walls": [] if self.walls is None else [f"{'xyz'[w.axis]}{w.side}@{w.position:g}" for w in self.walls.planes],
         }

@@ -6,7 +6,6 @@ written atomically (see :mod:`solver.io`).  Output times are hit exactly by
 shortening the step that would overshoot them.
 """
 import math
-import sys
 import time as wallclock
 from pathlib import Path
 
@@ -60,17 +59,17 @@ class Simulation:
         self._writers = None
 
     # ------------------------------------------------------------------ neighbours
-    def _maybe_rebuild(self, reorder: bool, dt_estimate: float = 0.0) -> None:
+    def _maybe_rebuild(self, u_max: float) -> None:
+        """At a step start: re-sort by cell and rebuild the table unless it stays valid for this step."""
         rhs = self.rhs
         if rhs.table is not None and not self.rebuild_every_step:
-            u_max = max_norm(self.fluid.v)
-            # the table stays valid while every particle moved less than skin/2
-            if 2.0 * (rhs.max_displacement(self.fluid.x) + 1.5 * dt_estimate * u_max) < rhs.skin:
+            # the table stays valid while every particle moved less than skin/2 (this step's
+            # displacement estimated from the last dt; _check_stage catches an underestimate)
+            if 2.0 * (rhs.max_displacement(self.fluid.x) + 1.5 * self.dt * u_max) < rhs.skin:
                 return
-        if reorder:
-            t0 = wallclock.perf_counter()
-            self._sort_by_cell()
-            self.timers["sort"] += wallclock.perf_counter() - t0
+        t0 = wallclock.perf_counter()
+        self._sort_by_cell()
+        self.timers["sort"] += wallclock.perf_counter() - t0
         rhs.rebuild(self.fluid.x, self.fluid.v, self.fluid.rho, self.fluid.m)
         self.rebuilds += 1
 
@@ -82,9 +81,9 @@ class Simulation:
         self.fluid.permute(order)
 
     def _check_stage(self, x_stage) -> None:
-        # a stage state must also stay within skin/2 of the build positions
-        d = x_stage - self.rhs.x_build
-        if 2.0 * math.sqrt(float(np.einsum("ij,ij->i", d, d).max())) >= self.rhs.skin:
+        # a stage state must also stay within skin/2 of the build positions; rebuild without
+        # re-sorting (the RK buffers are indexed in the current order)
+        if 2.0 * self.rhs.max_displacement(x_stage) >= self.rhs.skin:
             self.rhs.rebuild(x_stage, self.fluid.v, self.fluid.rho, self.fluid.m)
             self.rebuilds += 1
 
@@ -93,9 +92,10 @@ class Simulation:
         """One RK4 step of at most ``dt_max``; returns the step taken."""
         s = self.scene
         t0 = wallclock.perf_counter()
-        self._maybe_rebuild(reorder=True, dt_estimate=self.dt)
+        u_max = max_norm(self.fluid.v)
+        self._maybe_rebuild(u_max)
         self.integrator.first_stage(self.fluid, self.rhs)
-        dt, self.limiter = stable_dt(s.h, s.eos.c0, s.cfl, max_norm(self.fluid.v), max_norm(self.integrator.acc))
+        dt, self.limiter = stable_dt(s.h, s.eos.c0, s.cfl, u_max, max_norm(self.integrator.acc))
         dt = min(dt, dt_max)
         self.integrator.finish_step(self.fluid, self.rhs, dt, before_stage=self._check_stage)
         if s.walls is not None:
@@ -128,11 +128,10 @@ class Simulation:
         next_snap = 0.0
         next_diag = 0.0
         eps = 1e-12 * max(1.0, self.t_end)
-        last_good = None
+        last_good = backup = None
         status, error = "completed", None
         try:
-            check_state(self.step, self.time, self.fluid, s_rho0(self), self.scene.density_bound,
-                        self.scene.walls, self.scene.domain_lo, self.scene.domain_hi, initial=True)
+            self._check(initial=True)
             while True:
                 if self.time >= next_diag - eps:
                     w.diagnostics(self._measure())
@@ -148,10 +147,11 @@ class Simulation:
                     self._run_callbacks(eps, final=True)
                     break
                 self._run_callbacks(eps)
-                last_good = (self.step, self.time, self.fluid.copy())
+                # the state before the step, kept in one reused buffer for the blow-up report
+                backup = self.fluid.copy_into(backup)
+                last_good = (self.step, self.time, backup)
                 self.advance(dt_max=min(next_snap, self.t_end) - self.time)
-                check_state(self.step, self.time, self.fluid, s_rho0(self), self.scene.density_bound,
-                            self.scene.walls, self.scene.domain_lo, self.scene.domain_hi)
+                self._check()
                 w.progress(wallclock.perf_counter() - t_wall0)
         except BlowUpError as exc:
             status, error = "failed", str(exc)
@@ -165,12 +165,14 @@ class Simulation:
             status, error = "interrupted", "interrupted by the user (Ctrl-C)"
             w.message(error)
         wall = wallclock.perf_counter() - t_wall0
-        record = w.finish(status=status, error=error, wall_time_s=wall)
-        if status == "failed":
-            self.error = error
-        return record
+        return w.finish(status=status, error=error, wall_time_s=wall)
 
     # ------------------------------------------------------------------ helpers
+    def _check(self, initial=False) -> None:
+        s = self.scene
+        check_state(self.step, self.time, self.fluid, s.eos.rho0, s.density_bound, s.walls,
+                    s.domain_lo, s.domain_hi, initial=initial)
+
     def _measure(self) -> dict:
         return diagnostics.measure(
             self.step, self.time, self.dt, self.fluid, self.scene.gravity, self.scene.eos,
@@ -187,7 +189,3 @@ class Simulation:
             "id": f.id,
             "kind": np.full(f.n, FLUID, dtype=np.int8),
         }
-
-
-def s_rho0(sim) -> float:
-    return sim.scene.eos.rho0

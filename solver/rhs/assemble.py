@@ -34,9 +34,11 @@ class RightHandSide:
     walls : solver.boundaries.MirrorWalls or None
     skin : float
         Verlet skin [m] added to the support radius for the neighbour table.
+    dx : float
+        Particle spacing [m]; only sizes the first neighbour table (lattice estimate of a row).
     """
 
-    def __init__(self, kernel, h, pair_terms, body_terms, eos, constants, walls=None, skin=0.0):
+    def __init__(self, kernel, h, pair_terms, body_terms, eos, constants, walls=None, skin=0.0, dx=None):
         self.kernel = kernel
         self.h = float(h)
         self.inv_h = 1.0 / self.h
@@ -44,7 +46,8 @@ class RightHandSide:
         self.skin = float(skin)
         self.eos = eos
         self.walls = walls
-        self.needs_gradient = any(getattr(t, "needs_gradient", False) for t in pair_terms)
+        self.needs_gradient = any(t.needs_gradient for t in pair_terms)
+        self.dx = float(dx) if dx is not None else self.h
         params, pair_key, body_key = [], [], []
         for t in pair_terms:
             pair_key.append((type(t), len(params)))
@@ -56,6 +59,7 @@ class RightHandSide:
         self._grad_pass, self._force_pass = _compiled(kernel, tuple(pair_key), tuple(body_key))
         self.n_fluid = 0
         self.n_ghost = 0
+        self.x = None  # particle arrays (fluid rows first, then ghosts), allocated by the first rebuild
         self.table = None
         self.x_build = None
         self.pairs_evaluated = 0  # pair interactions inside the support, both passes
@@ -76,7 +80,7 @@ class RightHandSide:
         if self.table is not None:
             width = int(self.table.count.max() * 1.05) + 8
         else:
-            width = int(4.18879 * (reach / self._dx_hint) ** 3 * 1.05) + 8
+            width = int(4.18879 * (reach / self.dx) ** 3 * 1.05) + 8
         self.table = build_table(self.x[:n], self.x, reach, width_hint=width)
         self.x_build = x_fluid.copy()
         self.timers["neighbours"] += time.perf_counter() - t0
@@ -85,11 +89,6 @@ class RightHandSide:
         """Largest distance a fluid particle moved since the last rebuild [m]."""
         d = x_fluid - self.x_build
         return float(np.sqrt((d * d).sum(axis=1).max())) if d.size else 0.0
-
-    def set_spacing_hint(self, dx: float) -> None:
-        self._dx_hint = float(dx)
-
-    _dx_hint = 1.0
 
     def _allocate(self, n, ng):
         if self.n_fluid == n and self.x is not None and self.x.shape[0] == n + ng:
@@ -105,8 +104,6 @@ class RightHandSide:
         self.lam = np.ones(n)
         self.fallback = np.zeros(n, dtype=np.int8)
         self.npairs = np.zeros(n, dtype=np.int64)
-
-    x = None
 
     def _load(self, x, v, rho, m):
         n = self.n_fluid

@@ -11,10 +11,8 @@ from solver.terms._base import Constants
 def make_rhs(terms, body=(), kernel="gaussian", h=0.0133, c0=20.0, rho0=1000.0, walls=None, skin=0.0, dx=0.01):
     """A RightHandSide for arbitrary particles (no scene needed)."""
     eos = LinearEOS(c0, rho0)
-    rhs = RightHandSide(get_kernel(kernel), h, list(terms), list(body), eos, Constants(h, c0, rho0),
-                        walls=walls, skin=skin)
-    rhs.set_spacing_hint(dx)
-    return rhs
+    return RightHandSide(get_kernel(kernel), h, list(terms), list(body), eos, Constants(h, c0, rho0),
+                         walls=walls, skin=skin, dx=dx)
 
 
 def particles(x, v=None, rho=None, dx=0.01, rho0=1000.0):
