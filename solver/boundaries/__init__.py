@@ -1,4 +1,11 @@
-"""Solid boundaries. Planar walls are imposed by mirror ghosts (:mod:`.mirror_walls`)."""
-from .mirror_walls import MirrorWalls, WallPlane
+"""Solid boundaries.
 
-__all__ = ["MirrorWalls", "WallPlane"]
+Planar tank walls are imposed by mirror ghosts (:mod:`.mirror_walls`); bodies of
+any shape, given as surface elements (:mod:`.surface_elements`), by boundary
+integrals (:mod:`.boundary_integrals`).
+"""
+from .boundary_integrals import BoundaryIntegralWalls
+from .mirror_walls import MirrorWalls, WallPlane
+from .surface_elements import SurfaceElements
+
+__all__ = ["BoundaryIntegralWalls", "MirrorWalls", "SurfaceElements", "WallPlane"]

@@ -5,18 +5,28 @@ from functools import lru_cache
 import numpy as np
 
 from ..neighbours import build_table
+from ..boundaries.boundary_integrals import make_element_sums
 from .force_pass import fuse_bodies, fuse_pairs, make_force_pass
+from .force_pass_walls import make_force_pass_walls
 from .gradient_pass import make_gradient_pass
 
 
 @lru_cache(maxsize=None)
-def _compiled(kernel, pair_key, body_key):
-    """Compile (once per process) the passes for a kernel and a tuple of (term class, offset)."""
-    pairs = [cls.make_pair(off) for cls, off in pair_key]
-    bodies = [cls.make_body(off) for cls, off in body_key]
+def _compiled(kernel, pair_key, body_key, walls_form=None):
+    """Compile (once per process) the passes for a kernel and a tuple of (term class, offset).
+
+    ``walls_form`` is None (no boundary-integral walls: the plain pass 2) or the
+    pressure form of the wall-aware pass ("symmetric" or "difference")."""
+    bodies = fuse_bodies([cls.make_body(off) for cls, off in body_key])
     grad_pass = make_gradient_pass(kernel.grad_factor)
-    force_pass = make_force_pass(kernel.grad_factor, fuse_pairs(pairs), fuse_bodies(bodies))
-    return grad_pass, force_pass
+    if walls_form is None:
+        pairs = [cls.make_pair(off) for cls, off in pair_key]
+        return grad_pass, make_force_pass(kernel.grad_factor, fuse_pairs(pairs), bodies)
+    renorm = fuse_pairs([cls.make_pair(off) for cls, off in pair_key if cls.shepard_renormalised])
+    plain = fuse_pairs([cls.make_pair(off) for cls, off in pair_key if not cls.shepard_renormalised])
+    sums = make_element_sums(kernel)
+    return grad_pass, make_force_pass_walls(kernel.grad_factor, renorm, plain, bodies, sums,
+                                            walls_form == "difference")
 
 
 class RightHandSide:
@@ -36,9 +46,12 @@ class RightHandSide:
         Verlet skin [m] added to the support radius for the neighbour table.
     dx : float
         Particle spacing [m]; only sizes the first neighbour table (lattice estimate of a row).
+    bodies : solver.boundaries.BoundaryIntegralWalls or None
+        Bodies of surface elements (boundary-integral walls); None compiles the plain pass 2.
     """
 
-    def __init__(self, kernel, h, pair_terms, body_terms, eos, constants, walls=None, skin=0.0, dx=None):
+    def __init__(self, kernel, h, pair_terms, body_terms, eos, constants, walls=None, skin=0.0, dx=None,
+                 bodies=None):
         self.kernel = kernel
         self.h = float(h)
         self.inv_h = 1.0 / self.h
@@ -56,7 +69,9 @@ class RightHandSide:
             body_key.append((type(t), len(params)))
             params += t.param_values(constants)
         self.params = np.array(params + [0.0], dtype=np.float64)
-        self._grad_pass, self._force_pass = _compiled(kernel, tuple(pair_key), tuple(body_key))
+        self.bodies = bodies
+        walls_form = None if bodies is None else bodies.pressure_form
+        self._grad_pass, self._force_pass = _compiled(kernel, tuple(pair_key), tuple(body_key), walls_form)
         self.n_fluid = 0
         self.n_ghost = 0
         self.x = None  # particle arrays (fluid rows first, then ghosts), allocated by the first rebuild
@@ -64,6 +79,8 @@ class RightHandSide:
         self.x_build = None
         self.pairs_evaluated = 0  # pair interactions inside the support, both passes
         self.timers = {"neighbours": 0.0, "ghosts_and_eos": 0.0, "pass1": 0.0, "pass2": 0.0}
+        if bodies is not None:
+            self.timers["wall_pressure"] = 0.0  # part of pass2
         self.fallback_count = 0
 
     # ------------------------------------------------------------------ neighbours
@@ -82,6 +99,8 @@ class RightHandSide:
         else:
             width = int(4.18879 * (reach / self.dx) ** 3 * 1.05) + 8
         self.table = build_table(self.x[:n], self.x, reach, width_hint=width)
+        if self.bodies is not None:
+            self.bodies.rebuild(self.x[:n], self.x)
         self.x_build = x_fluid.copy()
         self.timers["neighbours"] += time.perf_counter() - t0
 
@@ -104,6 +123,7 @@ class RightHandSide:
         self.lam = np.ones(n)
         self.fallback = np.zeros(n, dtype=np.int8)
         self.npairs = np.zeros(n, dtype=np.int64)
+        self.gamma = np.ones(n)  # wall Shepard factor (written by the wall-aware pass 2)
 
     def _load(self, x, v, rho, m):
         n = self.n_fluid
@@ -133,8 +153,16 @@ class RightHandSide:
                 self.walls.update_gradient(n, self.eos.c0, self.rho, self.grad)
         t2 = time.perf_counter()
         self.timers["pass1"] += t2 - t1
-        self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.count,
-                         self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs)
+        if self.bodies is None:
+            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.count,
+                             self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs)
+        else:
+            tw = time.perf_counter()
+            self.bodies.update_pressure(self.x, self.p, self.rho, self.V, self.inv_h)
+            self.timers["wall_pressure"] += time.perf_counter() - tw
+            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.count,
+                             self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs,
+                             *self.bodies.element_arrays(), self.gamma)
         # pass 1 visits the same pairs as pass 2: count them for each pass that ran
         self.pairs_evaluated += int(self.npairs.sum()) * (2 if self.needs_gradient else 1)
         self.timers["pass2"] += time.perf_counter() - t2

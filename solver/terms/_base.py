@@ -22,6 +22,8 @@ class PairTerm:
 
     n_params = 0
     needs_gradient = False
+    #: divided by the wall Shepard factor gamma_i next to boundary-integral walls (method_notes §4.2)
+    shepard_renormalised = False
 
     def param_values(self, c: Constants):
         return []

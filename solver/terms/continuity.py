@@ -14,6 +14,8 @@ from ._base import PairTerm, cached_factory
 class Continuity(PairTerm):
     """Density rate from the SPH velocity divergence."""
 
+    shepard_renormalised = True
+
     @cached_factory
     def make_pair(offset):
         @njit(**JIT_INLINE)

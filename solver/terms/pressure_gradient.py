@@ -15,6 +15,8 @@ from ._base import PairTerm, cached_factory
 class PressureGradient(PairTerm):
     """Symmetric pressure-gradient force."""
 
+    shepard_renormalised = True
+
     @cached_factory
     def make_pair(offset):
         @njit(**JIT_INLINE)

@@ -37,3 +37,17 @@ def test_clustered_points():
     rng = np.random.default_rng(3)
     x = np.vstack([rng.normal(0, 0.01, size=(200, 3)), rng.uniform(-1, 1, size=(200, 3))])
     assert table_pairs(x, x, 0.05) == brute_force_pairs(x, x, 0.05)
+
+
+def test_cross_table_matches_brute_force():
+    from solver.neighbours.cross_table import build_cross_table
+
+    rng = np.random.default_rng(7)
+    src = rng.uniform(0.0, 1.0, (800, 3))
+    dest = rng.uniform(-0.3, 1.3, (500, 3))  # some destinations outside the sources' grid
+    dest[:5] = src[:5]  # exact coincidences
+    r = 0.13
+    t = build_cross_table(dest, src, r)
+    d2 = ((dest[:, None, :] - src[None, :, :]) ** 2).sum(axis=2)
+    for i in range(dest.shape[0]):
+        assert sorted(t.index[t.start[i]:t.start[i + 1]].tolist()) == np.nonzero(d2[i] < r * r)[0].tolist()
