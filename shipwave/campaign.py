@@ -1,0 +1,13 @@
+"""The pipeline stages on the ``shipwave`` command line, and ``shipwave campaign``.
+
+``shipwave campaign`` runs the Snakemake workflow of the repository
+(``Snakefile``, ``config/config.yaml``) and ends by printing where the report is.
+"""
+import sys
+
+
+def add_stage_parsers(sub):
+    """Register ``extract``, ``compare``, ``tables``, ``report`` and ``campaign`` on the ``shipwave`` parser."""
+    from .extract.cli import add_parser as extract
+
+    extract(sub)

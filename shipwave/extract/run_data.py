@@ -1,0 +1,89 @@
+"""A finished run folder as the extraction sees it: run.json, snapshot list, particle volumes.
+
+Particle volumes are :math:`V_j = m_j/\\rho_j`.  Snapshots hold no mass; the
+solver's masses are constant and set at t = 0 as :math:`m = \\rho(t{=}0)\\,\\Delta x^3`
+(``solver.particles.hydrostatic_block``), so they are recovered, by particle
+id, from the t = 0 snapshot.  A snapshot with a ``mass`` field (e.g. from
+inflow buffers that create particles) is used as it is; ids without a t = 0
+record get :math:`\\rho_0\\Delta x^3`.
+"""
+import json
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from solver.io import read_snapshot
+
+_SNAP = re.compile(r"^particles_(\d+)\.h5$")
+
+
+class RunDataError(ValueError):
+    """A run folder that cannot be extracted (message names the file and the fix)."""
+
+
+@dataclass
+class RunData:
+    path: Path
+    record: dict
+    snapshots: list  # [(time, path)] sorted by time
+    dx: float
+    h: float
+    rho0: float
+    kernel: str
+    scene_config: dict
+    _mass_by_id: dict = None
+
+    @property
+    def name(self) -> str:
+        return self.record.get("scene", {}).get("name", self.path.name)
+
+    def volumes(self, snap: dict) -> np.ndarray:
+        """V = m / rho of the particles of one snapshot (dict from ``read_snapshot``)."""
+        if "mass" in snap:
+            return snap["mass"] / snap["density"]
+        if self._mass_by_id is None:
+            first = read_snapshot(self.snapshots[0][1])
+            if abs(first["time"]) > 1e-12:
+                m = {}
+            else:
+                m = dict(zip(first["id"].tolist(), (first["density"] * self.dx**3).tolist()))
+            self._mass_by_id = m
+        default = self.rho0 * self.dx**3
+        mass = np.array([self._mass_by_id.get(i, default) for i in snap["id"].tolist()])
+        return mass / snap["density"]
+
+
+def load_run(run_dir) -> RunData:
+    """Read ``run_dir/run.json`` and list its snapshots; raises :class:`RunDataError` with the fix."""
+    run_dir = Path(run_dir)
+    rj = run_dir / "run.json"
+    if not rj.is_file():
+        raise RunDataError(f"{rj}: no run record. Fix: give the folder that 'shipwave run --out DIR' wrote.")
+    try:
+        record = json.loads(rj.read_text())
+    except json.JSONDecodeError as exc:
+        raise RunDataError(f"{rj}: not valid JSON ({exc}). Fix: re-run the solver for this folder.") from None
+    status = record.get("status")
+    if status != "completed":
+        raise RunDataError(f"{rj}: status is {status!r}, not 'completed' (error: {record.get('error')}). "
+                           "Fix: re-run the case; only completed runs are extracted.")
+    scene = record.get("scene") or {}
+    missing = [k for k in ("dx", "h", "rho0", "kernel") if k not in scene]
+    if missing or "scene_config" not in record:
+        raise RunDataError(f"{rj}: key(s) {', '.join(missing or ['scene_config'])} missing from the record. "
+                           "Fix: re-run with the current 'shipwave run'.")
+    snaps = []
+    for p in sorted((run_dir / "snapshots").glob("particles_*.h5")):
+        if _SNAP.match(p.name):
+            import h5py
+
+            with h5py.File(p, "r") as f:
+                snaps.append((float(f.attrs["time"]), p))
+    if not snaps:
+        raise RunDataError(f"{run_dir / 'snapshots'}: no particle snapshots. Fix: re-run the case "
+                           "(run.snapshot_interval sets how many are written).")
+    snaps.sort()
+    return RunData(run_dir, record, snaps, float(scene["dx"]), float(scene["h"]), float(scene["rho0"]),
+                   str(scene["kernel"]), record["scene_config"])

@@ -1,0 +1,122 @@
+"""Free-surface products of one run: eta on a grid, at probes and along cuts, per snapshot; time mean.
+
+All positions are in the scene frame [m] (z = 0 at the floor of the tank
+scenes, so eta is the water height above the floor there).
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from solver.io import read_snapshot
+from solver.kernels import get_kernel
+
+from .colour import surface_elevation
+from .images import wall_images, walls_from_scene
+
+
+@dataclass
+class ExtractSpec:
+    """What to extract (SI units).  ``None`` fields take defaults from the run (see :func:`resolve`)."""
+
+    spacing: float = None
+    x_range: tuple = None
+    y_range: tuple = None
+    z_range: tuple = None
+    probes: list = field(default_factory=list)  # [(name, x, y)]
+    cuts: list = field(default_factory=list)  # [y]
+    average: tuple = None  # (t0, t1)
+
+    def resolve(self, run) -> "ExtractSpec":
+        """Fill the defaults: grid spacing dx over the domain, mid-domain probe and cut,
+        the march over the domain height, the mean over the second half of the run."""
+        lo, hi = run.scene_config["domain"]["min"], run.scene_config["domain"]["max"]
+        t_last = run.snapshots[-1][0]
+        return ExtractSpec(
+            spacing=self.spacing or run.dx,
+            x_range=tuple(self.x_range or (lo[0], hi[0])),
+            y_range=tuple(self.y_range or (lo[1], hi[1])),
+            z_range=tuple(self.z_range or (lo[2], hi[2])),
+            probes=list(self.probes) or [("centre", 0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]))],
+            cuts=list(self.cuts) or [0.5 * (lo[1] + hi[1])],
+            average=tuple(self.average or (0.5 * t_last, t_last)),
+        )
+
+
+def cell_centres(a, b, spacing):
+    """Centres of the cells of width ~``spacing`` tiling [a, b] (at least one)."""
+    n = max(1, int(round((b - a) / spacing)))
+    return a + (np.arange(n) + 0.5) * (b - a) / n
+
+
+@dataclass
+class SurfaceProducts:
+    time: np.ndarray  # (nt,) s
+    x: np.ndarray  # (nx,) m
+    y: np.ndarray  # (ny,) m
+    eta: np.ndarray  # (nt, ny, nx) m
+    probe_names: list
+    probe_xy: np.ndarray  # (ns, 2) m
+    eta_probes: np.ndarray  # (ns, nt) m
+    cut_y: np.ndarray  # (nc,) m
+    eta_cuts: np.ndarray  # (nt, nc, nx) m
+    mean_window: tuple  # (t0, t1) s, the snapshots actually averaged
+    eta_mean: np.ndarray  # (ny, nx) m
+    n_mean: int  # snapshots in the mean
+    overturning_columns: np.ndarray  # (nt,) number of grid columns with more than one crossing
+    spec: ExtractSpec = None
+
+
+def extract(run, spec: ExtractSpec, progress=None) -> SurfaceProducts:
+    """Evaluate the level set on every snapshot of ``run`` (:class:`.run_data.RunData`)."""
+    spec = spec.resolve(run)
+    x = cell_centres(*spec.x_range, spec.spacing)
+    y = cell_centres(*spec.y_range, spec.spacing)
+    gx, gy = np.meshgrid(x, y)  # (ny, nx)
+    probe_xy = np.array([[p[1], p[2]] for p in spec.probes], dtype=float).reshape(-1, 2)
+    cut_y = np.asarray(spec.cuts, dtype=float)
+    cx, cy = np.meshgrid(x, cut_y)  # (nc, nx)
+    pts = np.concatenate([np.column_stack([gx.ravel(), gy.ravel()]), probe_xy,
+                          np.column_stack([cx.ravel(), cy.ravel()])])
+    ng, ns = gx.size, probe_xy.shape[0]
+    walls = walls_from_scene(run.scene_config)
+    reach = get_kernel(run.kernel).support * run.h
+    times, grids, probes, cuts, over = [], [], [], [], []
+    for t, path in run.snapshots:
+        snap = read_snapshot(path)
+        fluid = snap["kind"] == 0 if "kind" in snap else slice(None)
+        xp = snap["position"][fluid]
+        vol = run.volumes(snap)[fluid]
+        xa, va = wall_images(xp, vol, walls, reach)
+        eta, ncross = surface_elevation(pts, xa, va, run.h, run.kernel, z_range=spec.z_range, dx=run.dx)
+        times.append(t)
+        grids.append(eta[:ng].reshape(gx.shape))
+        probes.append(eta[ng:ng + ns])
+        cuts.append(eta[ng + ns:].reshape(cx.shape))
+        over.append(int((ncross[:ng] > 1).sum()))
+        if progress:
+            progress(t)
+    time = np.asarray(times)
+    eta = np.stack(grids)
+    t0, t1 = spec.average
+    sel = (time >= t0 - 1e-12) & (time <= t1 + 1e-12)
+    if not sel.any():  # a window between two snapshots: take the nearest one
+        sel = np.abs(time - 0.5 * (t0 + t1)) == np.abs(time - 0.5 * (t0 + t1)).min()
+    with np.errstate(invalid="ignore"), _quiet_nanmean():
+        mean = np.nanmean(eta[sel], axis=0)
+    return SurfaceProducts(time, x, y, eta, [p[0] for p in spec.probes], probe_xy, np.stack(probes, axis=1),
+                           cut_y, np.stack(cuts), (float(time[sel].min()), float(time[sel].max())), mean,
+                           int(sel.sum()), np.asarray(over), spec)
+
+
+class _quiet_nanmean:
+    """nanmean of an all-NaN column is NaN by design (dry everywhere): silence its warning."""
+
+    def __enter__(self):
+        import warnings
+
+        self._w = warnings.catch_warnings()
+        self._w.__enter__()
+        warnings.simplefilter("ignore", RuntimeWarning)
+
+    def __exit__(self, *exc):
+        return self._w.__exit__(*exc)
