@@ -30,6 +30,9 @@ def _parser():
     d.add_argument("--scale", type=float, default=1.0, help="multiply dx by S (default 1)")
     d.add_argument("--threads", type=int, default=None)
     d.set_defaults(func=cmd_demo)
+    from .campaign import add_stage_parsers  # extract, compare, tables, report, campaign (the pipeline stages)
+
+    add_stage_parsers(sub)
     return p
 
 
