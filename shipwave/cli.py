@@ -30,6 +30,11 @@ def _parser():
     d.add_argument("--scale", type=float, default=1.0, help="multiply dx by S (default 1)")
     d.add_argument("--threads", type=int, default=None)
     d.set_defaults(func=cmd_demo)
+    from .hull.cli import add_arguments as _hull_arguments, cmd_hull  # no trimesh import until it runs
+
+    hl = sub.add_parser("hull", help="hull stage: mesh file or built-in body -> surface elements (HDF5) + preview")
+    _hull_arguments(hl)
+    hl.set_defaults(func=cmd_hull)
     from .campaign import add_stage_parsers  # extract, compare, tables, report, campaign (the pipeline stages)
 
     add_stage_parsers(sub)
