@@ -8,6 +8,8 @@ import sys
 
 def add_stage_parsers(sub):
     """Register ``extract``, ``compare``, ``tables``, ``report`` and ``campaign`` on the ``shipwave`` parser."""
+    from .compare.cli import add_parser as compare
     from .extract.cli import add_parser as extract
 
     extract(sub)
+    compare(sub)
