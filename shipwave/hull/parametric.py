@@ -44,11 +44,12 @@ def merge_coincident(vertices: np.ndarray, faces: np.ndarray, scale: float):
 
 
 def _grid_faces(P: np.ndarray, offset: int, toward: np.ndarray | None = None,
-                avoid_flat_axis: int | None = None) -> np.ndarray:
+                avoid_flat_axis: int | None = None, mirror_i: bool = False) -> np.ndarray:
     """Two triangles per cell of a structured node grid P (ni,nj,3) (node (i,j) = offset+i*nj+j).
 
     The cell (i,j),(i+1,j),(i+1,j+1),(i,j+1) is split along its diagonal (i,j)-(i+1,j+1),
-    or along the other one where that would make a triangle with all three vertices on
+    (the other one in the second half of i with ``mirror_i``), or along the other one
+    where the choice would make a triangle with all three vertices on
     the plane ``coordinate[avoid_flat_axis] == 0`` (the Wigley's stem/keel corners, where
     the two sides meet: such a triangle would coincide with its mirror image).
     Faces are flipped as a whole so that their area-weighted normal points along ``toward``.
@@ -57,14 +58,18 @@ def _grid_faces(P: np.ndarray, offset: int, toward: np.ndarray | None = None,
     idx = offset + np.arange(ni * nj).reshape(ni, nj)
     a, b = idx[:-1, :-1].ravel(), idx[1:, :-1].ravel()
     c, d = idx[1:, 1:].ravel(), idx[:-1, 1:].ravel()
-    t1 = np.stack([a, b, c], axis=1)
-    t2 = np.stack([a, c, d], axis=1)
+    pair_a = (np.stack([a, b, c], axis=1), np.stack([a, c, d], axis=1))
+    pair_b = (np.stack([a, b, d], axis=1), np.stack([b, c, d], axis=1))
+    # mirror the diagonal about the middle column, so a body symmetric in i (the Wigley
+    # fore and aft of midship) gets a symmetric mesh and x_B = 0 to round-off
+    alt = (np.arange(ni - 1)[:, None] >= (ni - 1) / 2.0).repeat(nj - 1, axis=1).ravel() if mirror_i \
+        else np.zeros(a.shape, dtype=bool)
     if avoid_flat_axis is not None:
         flat = np.abs(P.reshape(-1, 3)[:, avoid_flat_axis]) == 0.0
-        fl = lambda t: flat[t - offset].all(axis=1)  # noqa: E731
-        alt = fl(t1) | fl(t2)
-        t1[alt] = np.stack([a, b, d], axis=1)[alt]
-        t2[alt] = np.stack([b, c, d], axis=1)[alt]
+        fl = lambda pair: flat[pair[0] - offset].all(axis=1) | flat[pair[1] - offset].all(axis=1)  # noqa: E731
+        alt = np.where(alt, ~fl(pair_b) | fl(pair_a), fl(pair_a))
+    t1 = np.where(alt[:, None], pair_b[0], pair_a[0])
+    t2 = np.where(alt[:, None], pair_b[1], pair_a[1])
     faces = np.concatenate([t1, t2])
     if toward is not None:
         V = P.reshape(-1, 3)
@@ -76,11 +81,11 @@ def _grid_faces(P: np.ndarray, offset: int, toward: np.ndarray | None = None,
 
 
 def _assemble(patches, scale):
-    """Concatenate (P, toward, avoid_flat_axis) patches into one merged mesh."""
+    """Concatenate (P, toward, avoid_flat_axis[, mirror_i]) patches into one merged mesh."""
     verts, faces, off = [], [], 0
-    for P, toward, flat_axis in patches:
+    for P, toward, flat_axis, *mirror in patches:
         verts.append(P.reshape(-1, 3))
-        faces.append(_grid_faces(P, off, toward, flat_axis))
+        faces.append(_grid_faces(P, off, toward, flat_axis, bool(mirror and mirror[0])))
         off += P.shape[0] * P.shape[1]
     return merge_coincident(np.concatenate(verts), np.concatenate(faces), scale)
 
@@ -165,8 +170,8 @@ def wigley_mesh(L=1.0, B=0.186, T=0.063, freeboard=None, element_size=0.01):
         # lid rows at eta = +-1 reproduce the side's top row exactly (same expressions)
         YL = np.where(EL == 1.0, b_top[:, None], np.where(EL == -1.0, -b_top[:, None], EL * b_top[:, None]))
         lid = np.stack([XL, YL, np.full_like(XL, f)], axis=-1)
-        V, F = _assemble([(side_p, (0.0, 1.0, 0.0), 1), (side_m, (0.0, -1.0, 0.0), 1),
-                          (lid, (0.0, 0.0, 1.0), None)], scale=L)
+        V, F = _assemble([(side_p, (0.0, 1.0, 0.0), 1, True), (side_m, (0.0, -1.0, 0.0), 1, True),
+                          (lid, (0.0, 0.0, 1.0), None, True)], scale=L)
         worst = _max_edge(V, F)
         if worst <= element_size:
             return V, F

@@ -70,8 +70,10 @@ def load_mesh_file(path, units="m"):
                         "check the file's permissions and that the disk is readable") from None
     if size == 0:
         raise HullError(subject, "the file is empty (0 bytes)", "export the mesh again from your CAD or mesh tool")
-    trimesh = require_trimesh()
     fmt = SUPPORTED_FORMATS[ext]
+    if fmt == "stl":
+        _check_stl(p, size, subject)
+    trimesh = require_trimesh()
     try:
         mesh = trimesh.load(str(p), file_type=fmt, force="mesh", process=False)
     except Exception as exc:  # trimesh raises many types for a corrupt file
@@ -86,6 +88,23 @@ def load_mesh_file(path, units="m"):
         raise HullError(subject, "has vertices with NaN or infinite coordinates",
                         "repair or export the mesh again")
     return verts * UNITS[units], faces, digest, UNITS[units]
+
+
+def _check_stl(p, size, subject):
+    """A binary STL is 84 + 50 n bytes for its n triangles; otherwise it must be ASCII STL."""
+    with open(p, "rb") as fh:
+        head = fh.read(84)
+    if len(head) == 84 and 84 + 50 * int.from_bytes(head[80:84], "little") == size:
+        return
+    with open(p, "rb") as fh:
+        text = fh.read(4096).lstrip().lower()
+    if text.startswith(b"solid") and (b"facet" in text or b"endsolid" in text):
+        return
+    n = int.from_bytes(head[80:84], "little") if len(head) == 84 else 0
+    raise HullError(subject, f"is not a valid STL file: not ASCII STL (no 'solid ... facet'), and as binary STL "
+                             f"its header announces {n} triangles = {84 + 50 * n} bytes, but the file has {size} bytes "
+                             "(truncated or not an STL)",
+                    "export the mesh again as STL (binary or ASCII), or give it the extension of its real format")
 
 
 def check_size(vertices, subject, units):
