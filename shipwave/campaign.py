@@ -11,5 +11,8 @@ def add_stage_parsers(sub):
     from .compare.cli import add_parser as compare
     from .extract.cli import add_parser as extract
 
+    from .report.cli import add_parsers as tables_and_report
+
     extract(sub)
     compare(sub)
+    tables_and_report(sub)

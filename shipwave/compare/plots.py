@@ -11,6 +11,15 @@ def _plt():
     return plt
 
 
+def _save(fig, path, plt):
+    """Save as PNG atomically (temporary file + rename, like every other output)."""
+    from solver.io import atomic_path
+
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
+    plt.close(fig)
+
+
 def overlay(panels, path, xlabel, title):
     """One panel per pair: ``panels`` = [(label, (xs, ys), (xr, yr), ylabel, text)]; saved to ``path``."""
     plt = _plt()
@@ -30,8 +39,7 @@ def overlay(panels, path, xlabel, title):
     axes[-1, 0].set_xlabel(xlabel)
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(fig, path, plt)
 
 
 def contour_panels(x, y, ref, sim, path, title, scattered=False):
@@ -57,5 +65,4 @@ def contour_panels(x, y, ref, sim, path, title, scattered=False):
     axes[-1].set_xlabel("x [m]")
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _save(fig, path, plt)

@@ -1,0 +1,209 @@
+"""Tables of a campaign: seed Table I / Table III beside ours, validation summary, error against run time.
+
+Inputs are the products of the earlier stages: per run its ``run.json``
+(particles, dx, status) and Snakemake ``benchmark:`` TSV (wall time ``s``),
+and per comparison its ``metrics.json``.  Core-hours = wall time x threads x
+MPI ranks / 3600.  A case that is configured but not run, or a seed case
+that has no counterpart yet, gets a row that says "not run" -- never a value.
+"""
+import csv
+import io
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .seed import seed_tables
+
+NOT_RUN = "not run"
+
+
+@dataclass
+class RunEntry:
+    case: str
+    scale: str
+    run_dir: Path
+    benchmark: Path
+    cores: int
+
+    def record(self):
+        p = self.run_dir / "run.json" if self.run_dir.is_dir() else self.run_dir
+        return json.loads(p.read_text())
+
+    def wall_s(self):
+        """Wall time [s] from the benchmark TSV (column ``s``), else from run.json."""
+        if self.benchmark and Path(self.benchmark).is_file():
+            rows = list(csv.DictReader(io.StringIO(Path(self.benchmark).read_text()), delimiter="\t"))
+            if rows:
+                return float(rows[-1]["s"]), "benchmark"
+        return float(self.record().get("wall_time_s")), "run.json"
+
+
+@dataclass
+class Campaign:
+    runs: list = field(default_factory=list)  # RunEntry
+    compares: list = field(default_factory=list)  # (case, scale, path)
+    pending: list = field(default_factory=list)  # (case, reason)
+
+
+def _fmt(v, digits=4):
+    if v is None:
+        return "—"
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, float):
+        return f"{v:.{digits}g}"
+    return str(v)
+
+
+def markdown(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(_fmt(c) for c in r) + " |" for r in rows]
+    return "\n".join(out) + "\n"
+
+
+def write_csv(header, rows):
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(header)
+    w.writerows([["" if c is None else c for c in r] for r in rows])
+    return buf.getvalue()
+
+
+def _runs_by_case(camp):
+    out = {}
+    for r in camp.runs:
+        out.setdefault(r.case, []).append(r)
+    return out
+
+
+def table_seed(camp, key, ours):
+    """Seed table ``key`` with our columns ``ours`` (name -> function(run record) or None)."""
+    seed = seed_tables()[key]
+    runs = _runs_by_case(camp)
+    header = ["case"] + [f"{c} [{seed['units'][c]}] (seed)" for c in seed["columns"]] + list(ours) + ["status"]
+    rows = []
+    for case, vals in seed["rows"].items():
+        base = [case] + [vals[c] for c in seed["columns"]]
+        if case in runs:
+            for r in runs[case]:
+                rec = r.record()
+                rows.append(base + [fn(rec) for fn in ours.values()] + [f"scale {r.scale}: {rec.get('status')}"])
+        else:
+            rows.append(base + [None] * len(ours) + [NOT_RUN])
+    return seed["title"], header, rows
+
+
+def table_I(camp):
+    return table_seed(camp, "table_I", {
+        "N_part (ours) [10^6]": lambda rec: rec.get("n_particles", 0) / 1e6,
+        "dx (ours) [m]": lambda rec: rec.get("scene", {}).get("dx"),
+        "H_pj/dx (ours)": lambda rec: None,  # needs the measured jet height: not extracted yet
+    })
+
+
+def table_III(camp):
+    return table_seed(camp, "table_III", {
+        "N_part (ours) [10^6]": lambda rec: rec.get("n_particles", 0) / 1e6,
+        "dx (ours) [m]": lambda rec: rec.get("scene", {}).get("dx"),
+    })
+
+
+def _load_compares(camp):
+    out = []
+    for case, scale, path in camp.compares:
+        doc = json.loads(Path(path).read_text())
+        out.append((case, scale, Path(path), doc))
+    return out
+
+
+def validation_summary(camp):
+    header = ["case", "scale", "comparison", "reference", "metric", "value", "unit", "target", "passed"]
+    rows = []
+    for case, scale, path, doc in _load_compares(camp):
+        for r in doc["summary"]:
+            rows.append([case, scale, f"{doc['kind']} ({path.parent.name})", doc.get("reference"), r["metric"],
+                         r["value"], r["unit"], r["target"], r["passed"]])
+    for case, reason in camp.pending:
+        rows.append([case, None, NOT_RUN, reason, None, None, None, None, None])
+    return header, rows
+
+
+def error_vs_runtime(camp):
+    """Rows (case, scale, comparison, metric, error, dx, particles, wall s, cores, core-hours)."""
+    runs = {(r.case, r.scale): r for r in camp.runs}
+    header = ["case", "scale", "comparison", "metric", "error", "unit", "dx [m]", "particles", "wall time [s]",
+              "wall time from", "cores", "core-hours"]
+    rows = []
+    for case, scale, path, doc in _load_compares(camp):
+        prim = doc.get("primary")
+        row = next((r for r in doc["summary"] if r["metric"] == prim), None)
+        run = runs.get((case, scale))
+        if row is None or run is None:
+            continue
+        rec = run.record()
+        wall, src = run.wall_s()
+        rows.append([case, scale, path.parent.name, prim, row["value"], row["unit"], rec["scene"]["dx"],
+                     rec.get("n_particles"), wall, src, run.cores, wall * run.cores / 3600.0])
+    for case, reason in camp.pending:
+        rows.append([case, None, None, None, None, None, None, None, None, NOT_RUN, None, None])
+    return header, rows
+
+
+def plot_error_vs_runtime(header, rows, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    groups = {}
+    for r in rows:
+        if r[4] is None or r[11] is None:
+            continue
+        groups.setdefault((r[0], r[2], r[3], r[5]), []).append(r)
+    for (case, comp, metric, unit), rs in sorted(groups.items()):
+        rs.sort(key=lambda r: r[11])
+        ax.loglog([r[11] for r in rs], [max(abs(r[4]), 1e-12) for r in rs], "o-", label=f"{case}: |{metric}| [{unit}]")
+        for r in rs:
+            ax.annotate(f"dx={r[6]:g}", (r[11], max(abs(r[4]), 1e-12)), fontsize=7)
+    pending = sorted({r[0] for r in rows if r[9] == NOT_RUN})
+    if pending:
+        ax.text(0.01, 0.01, "not run: " + ", ".join(pending), transform=ax.transAxes, fontsize=7, va="bottom")
+    ax.set_xlabel("run time [core-hours]")
+    ax.set_ylabel("error (primary metric of each comparison)")
+    ax.set_title("Error against run time across resolutions", fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+    if groups:
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120, format="png")
+    plt.close(fig)
+
+
+def build_all(camp, out_dir):
+    """Write every table (md + csv), the plot and ``tables.json``; returns the JSON document."""
+    from solver.io import atomic_path, write_json_atomic, write_text_atomic
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    doc = {"tables": {}, "figures": {}}
+    for name, fn in (("table_I", table_I), ("table_III", table_III)):
+        title, header, rows = fn(camp)
+        write_text_atomic(out_dir / f"{name}.md", f"**{title}**\n\n" + markdown(header, rows))
+        doc["tables"][name] = {"title": title, "header": header, "rows": rows}
+    for name, title, fn in (("validation_summary", "Validation summary", validation_summary),
+                            ("error_vs_runtime", "Error against run time", error_vs_runtime)):
+        header, rows = fn(camp)
+        write_text_atomic(out_dir / f"{name}.md", f"**{title}**\n\n" + markdown(header, rows))
+        write_text_atomic(out_dir / f"{name}.csv", write_csv(header, rows))
+        doc["tables"][name] = {"title": title, "header": header, "rows": rows}
+    h, rows = doc["tables"]["error_vs_runtime"]["header"], doc["tables"]["error_vs_runtime"]["rows"]
+    with atomic_path(out_dir / "error_vs_runtime.png") as tmp:
+        plot_error_vs_runtime(h, rows, tmp)
+    doc["figures"]["error_vs_runtime"] = str(out_dir / "error_vs_runtime.png")
+    doc["comparisons"] = [{"case": c, "scale": s, "metrics": str(p),
+                           "figures": [str(p.parent / f) for f in d.get("figures", [])]}
+                          for c, s, p, d in _load_compares(camp)]
+    doc["pending"] = [{"case": c, "reason": r} for c, r in camp.pending]
+    write_json_atomic(out_dir / "tables.json", doc)
+    return doc
