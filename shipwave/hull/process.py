@@ -203,7 +203,7 @@ def clean_mesh(vertices, faces, subject, closed=True, fluid_side=None):
     if closed:
         mesh = _close(trimesh, mesh, subject, report)
         _orient_solid(trimesh, mesh, subject, report)
-        vol = mesh.volume
+        vol = _signed_volume(mesh.vertices, mesh.faces)
         if not vol > 1e-9 * extent ** 3:
             raise HullError(subject, f"the mesh is degenerate: it encloses no volume ({vol:.3g} m^3 for "
                                      f"a body {extent:.4g} m long)",
@@ -246,21 +246,26 @@ def _orient_solid(trimesh, mesh, subject, report):
     before = mesh.face_normals.copy()
     consistent = mesh.is_winding_consistent
     trimesh.repair.fix_winding(mesh)
-    flipped = int((np.einsum("ij,ij->i", before, mesh.face_normals) < 0).sum())
-    if not consistent and flipped:
-        report.append(f"inconsistent winding: {flipped} faces were flipped to match their neighbours")
     labels = _component_labels(trimesh, mesh)
     F = mesh.faces.copy()
-    inverted = []
+    n_parts, n_inverted = len(np.unique(labels)), 0
     for k in np.unique(labels):
         sel = labels == k
         if _signed_volume(mesh.vertices, F[sel]) < 0.0:
             F[sel] = F[sel][:, ::-1]
-            inverted.append(int(sel.sum()))
-    if inverted:
-        mesh.faces = F
-        report.append(f"inverted normals: {len(inverted)} of {len(np.unique(labels))} closed part(s) had normals "
-                      f"pointing into the body; {sum(inverted)} faces were flipped so normals point into the fluid")
+            n_inverted += 1
+    mesh.faces = F
+    # report the net change against the input, whatever route fix_winding took
+    flipped = int((np.einsum("ij,ij->i", before, mesh.face_normals) < 0).sum())
+    if not flipped:
+        return
+    if consistent:
+        report.append(f"inverted normals: {n_inverted} of {n_parts} closed part(s) had normals pointing into the "
+                      f"body; {flipped} faces were flipped so normals point into the fluid")
+    else:
+        most = " (most normals pointed into the body: inverted normals)" if flipped > len(F) / 2 else ""
+        report.append(f"inconsistent winding: {flipped} faces were flipped to match their neighbours and point "
+                      f"into the fluid{most}")
 
 
 def _orient_sheet(trimesh, mesh, subject, report, fluid_side):
