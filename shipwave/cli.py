@@ -1,6 +1,7 @@
 """``shipwave`` command line: one sub-command per stage.
 
     shipwave run SCENE.yaml --out DIR [--threads N] [--scale S] [--t-end T] [--set key=value ...]
+    mpiexec -n R shipwave run SCENE.yaml --out DIR --threads T   (R slabs along x, T threads each)
 
 Exit codes: 0 completed, 2 bad input (message names file and key), 3 the run
 blew up (message names step, time, particles and cause; run.json says so),
@@ -72,9 +73,14 @@ def _load(scene, scale, t_end, sets):
 def run_scene(cfg, out, quiet=False):
     """Run a loaded scene configuration; returns the run record."""
     from solver import Simulation
+    from solver.parallel import mpi_world_size  # reads the launcher's environment; no mpi4py import
 
     from .scenes import build_scene
 
+    if mpi_world_size() > 1:  # under mpiexec -n R: slabs along x, one per rank (solver.parallel)
+        from solver.parallel.launch import simulation_factory
+
+        Simulation = simulation_factory()  # noqa: N806
     scene = build_scene(cfg)
     sim = Simulation(
         scene,
@@ -101,6 +107,16 @@ def _check_out(out):
 
 
 def cmd_run(args):
+    from solver.parallel import mpi_world_size
+
+    if mpi_world_size() > 1:  # only rank 0 prints; a failure on any rank ends all ranks (MPI_Abort)
+        from solver.parallel.launch import mpi_main
+
+        return mpi_main(lambda: _cmd_run(args))
+    return _cmd_run(args)
+
+
+def _cmd_run(args):
     _set_threads(args.threads)
     _check_out(args.out)
     cfg = _load(args.scene, args.scale, args.t_end, args.set)

@@ -117,11 +117,17 @@ class Simulation:
                 cb[2] = self.time + cb[0]
 
     # ------------------------------------------------------------------ the loop
+    def _make_outputs(self):
+        """The run's writers (a hook: the MPI driver of solver.parallel writes on rank 0 only)."""
+        from . import outputs
+
+        return outputs.RunOutputs(self) if self.out_dir is not None else outputs.NullOutputs(self)
+
     def run(self) -> dict:
         """Run to ``t_end``; returns the run record (also written to run.json)."""
         from . import outputs
 
-        self._writers = outputs.RunOutputs(self) if self.out_dir is not None else outputs.NullOutputs(self)
+        self._writers = self._make_outputs()
         w = self._writers
         w.start()
         t_wall0 = wallclock.perf_counter()

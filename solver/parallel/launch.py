@@ -1,0 +1,60 @@
+"""Running a command under ``mpiexec``: one console, clean errors, no hang when one rank fails.
+
+:func:`mpi_main` wraps a command's body (``shipwave run`` uses it when
+:func:`~solver.parallel.mpi_world_size` is above one):
+
+* ranks other than 0 write nothing to the console (their stdout and stderr go
+  to ``/dev/null``; hydra would interleave the ranks' bytes otherwise);
+* bad input is found identically on every rank (every rank reads the same
+  scene file), so a ``SystemExit`` simply ends every rank with the same code;
+  rank 0 has printed the message;
+* any other exception on any rank -- including one raised on a single rank
+  while the others wait in a collective -- is printed by the failing rank
+  (``shipwave: rank R: ...``, with its traceback) on the real stderr, and
+  ``MPI_Abort`` then ends all ranks: mpiexec returns a non-zero code instead
+  of hanging.
+"""
+import os
+import sys
+import traceback
+
+from .decomposition import DecompositionError
+
+
+def mpi_main(body):
+    """Run ``body()`` (returning an exit code) on every rank with the rules of the module docstring."""
+    from .comm import world
+
+    comm = world()
+    rank = comm.Get_rank()
+    real_err = sys.__stderr__
+    if rank != 0:
+        devnull = open(os.devnull, "w")
+        sys.stdout = devnull
+        sys.stderr = devnull
+    try:
+        return body()
+    except SystemExit:
+        raise
+    except DecompositionError as exc:
+        # raised identically on every rank when the decomposition is set up
+        if rank == 0:
+            print(f"shipwave: cannot split the run over {comm.Get_size()} ranks: {exc}", file=real_err, flush=True)
+        raise SystemExit(2)
+    except BaseException as exc:  # noqa: BLE001 -- any failure must end every rank
+        tb = "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))
+        print(f"shipwave: rank {rank} of {comm.Get_size()} failed: {type(exc).__name__}: {exc}\n{tb}"
+              "shipwave: aborting all ranks (MPI_Abort).", file=real_err, flush=True)
+        comm.Abort(1)
+
+
+def simulation_factory(halo="wide", rebalance_threshold=0.1):
+    """A ``Simulation``-compatible constructor that builds the distributed driver on COMM_WORLD."""
+    from .comm import world
+    from .simulation import DistributedSimulation
+
+    def make(scene, t_end, **kwargs):
+        return DistributedSimulation(scene, t_end, world(), halo=halo, rebalance_threshold=rebalance_threshold,
+                                     **kwargs)
+
+    return make

@@ -1,0 +1,97 @@
+"""Contract-test driver, run under ``mpiexec -n R``: advance a scene on R ranks and save the state by id.
+
+    mpiexec -n R python tests/mpi/contract_run.py --out DIR --scene dam_break|bodies
+                   --steps N1 N2 [--cuts c0 c1 ... cR] [--modes wide narrow no-gradient-exchange] [--serial]
+
+Each mode runs a fresh distributed simulation: N1 steps with rebalancing off
+(the unbalanced initial ``--cuts`` stay; particles migrate across them), then
+rebalancing on (threshold 5 %: the next rebuild recomputes the cuts and
+redistributes the particles), then N2 more steps.  Rank 0 writes
+``DIR/<mode>.npz`` (ids, positions, velocities, densities ordered by id; time;
+migration and rebalance counts; cuts before and after).  ``--serial`` (one
+rank) also runs the plain serial ``Simulation`` for N1 + N2 steps
+(``DIR/serial.npz``).  Mode ``no-gradient-exchange`` is the narrow halo with
+the exchange of <grad rho> switched off: a negative control the comparison
+must catch.
+"""
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parents[1]))
+
+
+def dam_break_scene():
+    from shipwave.config import load_scene
+    from shipwave.scenes import build_scene
+
+    return build_scene(load_scene(HERE / "dam_break_long.yaml"))
+
+
+def bodies_scene():
+    """The dam break hitting a fixed box of surface elements (boundary-integral walls) on the floor."""
+    from dataclasses import replace
+
+    from solver.boundaries import SurfaceElements
+
+    base = dam_break_scene()
+    box = SurfaceElements.box(np.array([0.62, -0.01, 0.0]), np.array([0.70, 0.05, 0.05]), 0.5 * base.h, name="box")
+    return replace(base, bodies=box, name="dam_break_box")
+
+
+SCENES = {"dam_break": dam_break_scene, "bodies": bodies_scene}
+
+
+def save(path, fluid, **extra):
+    o = np.argsort(fluid.id, kind="stable")
+    np.savez(path, id=fluid.id[o], x=fluid.x[o], v=fluid.v[o], rho=fluid.rho[o], **extra)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--scene", default="dam_break", choices=sorted(SCENES))
+    ap.add_argument("--steps", type=int, nargs=2, default=(40, 12))
+    ap.add_argument("--cuts", type=int, nargs="*", default=None)
+    ap.add_argument("--modes", nargs="*", default=["wide"])
+    ap.add_argument("--serial", action="store_true")
+    a = ap.parse_args(argv)
+    from solver import Simulation
+    from solver.parallel import DistributedSimulation
+    from solver.parallel.comm import world
+    from solver.parallel.halo import Halo
+
+    comm = world()
+    out = Path(a.out)
+    n1, n2 = a.steps
+    if a.serial and comm.rank == 0:
+        sim = Simulation(SCENES[a.scene](), 1.0, progress_interval_s=0)
+        for _ in range(n1 + n2):
+            sim.advance()
+        save(out / "serial.npz", sim.fluid, time=sim.time, steps=sim.step)
+    exchange_gradient = Halo.exchange_gradient
+    for mode in a.modes:
+        halo = "narrow" if mode == "no-gradient-exchange" else mode
+        Halo.exchange_gradient = (lambda self, ex, grad: None) if mode == "no-gradient-exchange" else exchange_gradient
+        sim = DistributedSimulation(SCENES[a.scene](), 1.0, comm, halo=halo, rebalance_threshold=np.inf,
+                                    cuts=a.cuts, progress_interval_s=0)
+        cuts_before = sim.decomposition.cuts.copy()
+        for _ in range(n1):
+            sim.advance()
+        migrated_before = sim.migrated
+        sim.rebalance_threshold = 0.05
+        for _ in range(n2):
+            sim.advance()
+        g = sim.gather()
+        if comm.rank == 0:
+            save(out / f"{mode}.npz", g, time=sim.time, steps=sim.step, migrated_before_rebalance=migrated_before,
+                 migrated=sim.migrated, rebalances=sim.rebalances, rebalance_moved=sim.rebalance_moved,
+                 cuts_before=cuts_before, cuts_after=sim.decomposition.cuts)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
