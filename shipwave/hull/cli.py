@@ -140,13 +140,19 @@ def cmd_hull(args) -> int:
     except HullError as exc:
         print(f"shipwave hull: {exc}", file=sys.stderr)
         return 2
+    import numpy as np
+
     a = el.attrs
     for note in json.loads(a["repairs"]):
         print(f"shipwave hull: note: {note}", file=sys.stderr)
     if not args.quiet:
         print(f"shipwave hull: {a['kind']}: {el.n} elements, edges {a['element_size_min']:.4g}..{a['element_size_max']:.4g} m "
               f"(target {a['element_size_target']:.4g} m), area {a['total_area']:.6g} m^2 -> {out}")
-        if a.get("hydrostatics_computed"):
+        if a.get("hydrostatics_computed") and not np.isfinite(a["block_coefficient"]):
+            print(f"shipwave hull: fully submerged below z = {a['waterline_z']:g} m: volume "
+                  f"{a['displaced_volume']:.6g} m^3, wetted {a['wetted_surface']:.6g} m^2, B = "
+                  f"({', '.join(f'{c:.4g}' for c in a['centre_of_buoyancy'])}) m")
+        elif a.get("hydrostatics_computed"):
             cb = a["centre_of_buoyancy"]
             print(f"shipwave hull: at z = {a['waterline_z']:g} m: volume {a['displaced_volume']:.6g} m^3, wetted "
                   f"{a['wetted_surface']:.6g} m^2, waterplane {a['waterplane_area']:.6g} m^2, "

@@ -112,7 +112,7 @@ def hydrostatics(vertices, faces, z_w=0.0, heading_deg=0.0):
     return {
         "displaced_volume": vol,
         "wetted_surface": float(area.sum()),
-        "waterplane_area": float(-an_z.sum()),
+        "waterplane_area": 0.0 if submerged else float(-an_z.sum()),  # no cap: the sum is round-off
         "centre_of_buoyancy": cb,
         "length_wl": lwl,
         "beam_wl": bwl,
