@@ -72,7 +72,8 @@ def _size_stats(V, F):
 def make_body(kind="wigley", *, element_size, L=None, B=0.186, T=0.063, freeboard=None,
               lo=None, hi=None, ruled_length=5.0, ruled_t_max=5.0, path=None, units="m",
               open_sheet=None, fluid_side=None, scale=1.0, rotate_z=0.0, translate=(0.0, 0.0, 0.0),
-              waterline=0.0, submerged=False, hydrostatics=True, any_size=False, options=None):
+              waterline=0.0, baseline=None, submerged=False, hydrostatics=True, any_size=False,
+              options=None):
     """Make one body as surface elements (in memory).
 
     Parameters
@@ -97,6 +98,9 @@ def make_body(kind="wigley", *, element_size, L=None, B=0.186, T=0.063, freeboar
         Transform to the final frame: x' = R_z(rotate_z [deg]) (scale x) + translate [m].
     waterline : float
         Height of the still water surface in the final frame [m].
+    baseline : float, optional
+        Height of the keel baseline in the final frame [m], from which the draft (and so
+        C_b) is measured; default the lowest point of the body.
     submerged : bool
         Allow a closed body that lies wholly below the waterline (e.g. a submerged box).
     hydrostatics : bool
@@ -122,7 +126,7 @@ def make_body(kind="wigley", *, element_size, L=None, B=0.186, T=0.063, freeboar
         k: v for k, v in dict(kind=kind, element_size=E, L=L, B=B, T=T, freeboard=freeboard, lo=lo, hi=hi,
                               ruled_length=ruled_length, ruled_t_max=ruled_t_max, path=path, units=units,
                               open_sheet=open_sheet, fluid_side=fluid_side, scale=s, rotate_z=rotate_z,
-                              translate=tr.tolist(), waterline=waterline, submerged=submerged,
+                              translate=tr.tolist(), waterline=waterline, baseline=baseline, submerged=submerged,
                               hydrostatics=hydrostatics, any_size=any_size).items()}
     attrs = {"kind": kind, "units": "m", "source": f"parametric:{kind}", "source_sha256": ""}
     closed = True
@@ -205,7 +209,7 @@ def make_body(kind="wigley", *, element_size, L=None, B=0.186, T=0.063, freeboar
     if side is not None:
         attrs["fluid_side"] = side
     if closed and hydrostatics:
-        attrs.update(_hydro(V, F, waterline, rotate_z, submerged, subject))
+        attrs.update(_hydro(V, F, waterline, rotate_z, submerged, subject, baseline))
     else:
         attrs["hydrostatics_computed"] = False
         attrs["hydrostatics_note"] = ("not computed: open sheet (a wall, not a floating body)" if not closed
@@ -233,7 +237,7 @@ def _guard_count(area, E, what):
                         "give a larger --element-size (0.5 h of the run is enough, method_notes 4.3)")
 
 
-def _hydro(V, F, zw, rotate_z, submerged, subject):
+def _hydro(V, F, zw, rotate_z, submerged, subject, baseline=None):
     from .hydrostatics import hydrostatics
 
     zmin, zmax = float(V[:, 2].min()), float(V[:, 2].max())
@@ -247,14 +251,19 @@ def _hydro(V, F, zw, rotate_z, submerged, subject):
                                  f"(z in [{zmin:.4g}, {zmax:.4g}] m, waterline z = {zw:.4g} m)",
                         "move it with --translate 0 0 DZ or set --waterline; pass --submerged if it is meant to be "
                         "fully submerged (e.g. a submerged box)")
-    h = hydrostatics(V, F, zw, heading_deg=rotate_z)
+    if baseline is not None and not (math.isfinite(baseline) and zmin - 1e-9 * (zmax - zmin) <= baseline < zw):
+        raise HullError("option --baseline", f"{baseline!r} must lie between the lowest point of the body "
+                                             f"({zmin:.4g} m) and the waterline ({zw:.4g} m)",
+                        "give the z of the keel baseline in the final frame, or leave it out")
+    h = hydrostatics(V, F, zw, heading_deg=rotate_z, baseline_z=baseline)
     out = {k: h[k] for k in ("displaced_volume", "wetted_surface", "waterplane_area", "centre_of_buoyancy",
                              "block_coefficient", "length_wl", "beam_wl", "draft")}
     out["hydrostatics_computed"] = True
     out["hydrostatics_note"] = ("fully submerged: no waterplane, length_wl/beam_wl/block_coefficient undefined (NaN)"
                                 if h["submerged"] else
                                 "below z = waterline_z; length_wl/beam_wl along the body axes (x rotated by "
-                                "rotate_z_deg); draft = waterline - lowest point; Cb = V/(Lwl Bwl T)")
+                                "rotate_z_deg); draft = waterline - " + ("lowest point" if baseline is None else "baseline")
+                                + "; Cb = V/(Lwl Bwl T)")
     return out
 
 

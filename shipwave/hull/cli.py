@@ -47,6 +47,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--translate", nargs=3, type=float, default=[0.0, 0.0, 0.0], metavar=("DX", "DY", "DZ"),
                    help="then move by (DX, DY, DZ) [m]")
     g.add_argument("--waterline", type=float, default=0.0, help="z of the still water surface [m] (default 0)")
+    g.add_argument("--baseline", type=float, default=None,
+                   help="z of the keel baseline for the draft and Cb [m] (default: lowest point, e.g. a sonar dome)")
     g.add_argument("--fluid-side", nargs="+", default=None, metavar="DIR",
                    help="open sheets: side of the fluid, +x/-x/+y/-y/+z/-z or three numbers (ruled default +y)")
     g.add_argument("--submerged", action="store_true", help="allow a closed body wholly below the waterline")
@@ -119,7 +121,7 @@ def cmd_hull(args) -> int:
         from .build import make_body
 
         kw = dict(element_size=E, scale=args.scale, rotate_z=args.rotate_z, translate=args.translate,
-                  waterline=args.waterline, submerged=args.submerged, hydrostatics=not args.no_hydrostatics,
+                  waterline=args.waterline, baseline=args.baseline, submerged=args.submerged, hydrostatics=not args.no_hydrostatics,
                   fluid_side=_fluid_side(args.fluid_side), options=opts)
         if kind == "wigley":
             el = make_body("wigley", L=args.L, B=args.B, T=args.T, freeboard=args.freeboard, **kw)

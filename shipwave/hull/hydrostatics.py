@@ -16,7 +16,7 @@ submerged volume, whose cap has :math:`n_z=+1`). The integrands are at most quad
 each flat facet, so the edge-midpoint rule is exact. Wetted surface = area of
 :math:`S_w`; :math:`C_b=V/(L_{wl}B_{wl}T)` with waterline length and beam measured on the
 waterline polygon along the body axes (x rotated by ``heading_deg``) and draft
-:math:`T=z_w-z_{min}`. Units: m, m^2, m^3.
+:math:`T=z_w-z_{min}` (or :math:`z_w-` a given keel baseline). Units: m, m^2, m^3.
 """
 from __future__ import annotations
 
@@ -73,8 +73,12 @@ def clip_below(vertices, faces, z_w, tol=0.0):
     return np.concatenate(parts), np.concatenate(cuts)
 
 
-def hydrostatics(vertices, faces, z_w=0.0, heading_deg=0.0):
+def hydrostatics(vertices, faces, z_w=0.0, heading_deg=0.0, baseline_z=None):
     """Hydrostatic quantities of the closed outward mesh below the plane z = z_w.
+
+    ``baseline_z``: height of the keel baseline from which the draft is measured
+    (default: the lowest point of the mesh; give it when a sonar dome or an appendage
+    reaches below the keel).
 
     Returns
     -------
@@ -99,7 +103,7 @@ def hydrostatics(vertices, faces, z_w=0.0, heading_deg=0.0):
     my = float(np.sum(an_z * np.mean(mids[:, :, 1] * (zm - z_w), axis=1)))
     mz = float(np.sum(an_z * np.mean(0.5 * (zm ** 2 - z_w ** 2), axis=1)))
     cb = np.array([mx, my, mz]) / vol if vol != 0.0 else np.full(3, np.nan)
-    draft = float(z_w - V[:, 2].min())
+    draft = float(z_w - (V[:, 2].min() if baseline_z is None else baseline_z))
     th = math.radians(heading_deg)
     ex, ey = np.array([math.cos(th), math.sin(th)]), np.array([-math.sin(th), math.cos(th)])
     submerged = len(cut) == 0

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import hashlib
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -63,3 +64,22 @@ def test_transforms_scale_rotate_translate(tmp_path):
     assert a["displaced_volume"] == pytest.approx(0.5, rel=1e-6)
     # length/beam are measured along the rotated body axes
     assert (a["length_wl"], a["beam_wl"]) == pytest.approx((2.0, 0.5), rel=1e-6)
+
+
+DTMB = Path(__file__).resolve().parents[4] / "shared" / "reference_data" / "ships" / "dtmb5415" / \
+    "dtmb5415_fullscale_NavalToolbox.stl"
+
+
+@pytest.mark.skipif(not DTMB.is_file(), reason="shared reference data not present")
+def test_dtmb5415_against_navaltoolbox_hydrostatics():
+    # independent reference (shared/reference_data/ships/dtmb5415/README.txt): NavalToolbox's
+    # test of this STL at draft 6.15 m above the baseline z = 0 (the sonar dome reaches z = -3.02)
+    el = make_body("file", path=DTMB, element_size=50.0, waterline=6.15, baseline=0.0)
+    a = el.attrs
+    assert "merged" in a["repairs"] and "inverted" not in a["repairs"]
+    assert a["length_wl"] == pytest.approx(142.18, rel=2e-3)
+    assert a["beam_wl"] == pytest.approx(19.06, rel=2e-3)
+    assert a["displaced_volume"] == pytest.approx(8424.0, rel=1e-2)
+    assert a["wetted_surface"] == pytest.approx(2972.6, rel=1e-2)
+    assert a["block_coefficient"] == pytest.approx(0.506, rel=1e-2)
+    assert a["draft"] == pytest.approx(6.15)
