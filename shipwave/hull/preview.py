@@ -70,7 +70,7 @@ def write_preview(path: str | os.PathLike, el: HullElements, title: str | None =
         ax.set_zlabel("z [m]")
         ax.set_title(name, fontsize=9)
     sm = plt.cm.ScalarMappable(norm=norm, cmap="viridis")
-    fig.colorbar(sm, ax=fig.axes, shrink=0.7, label="element area [m$^2$]")
+    fig.colorbar(sm, ax=fig.axes, shrink=0.7, pad=0.1, label="element area [m$^2$]")
     a = el.attrs
     fig.suptitle(title or f"{a.get('kind', 'body')}: {el.n} elements, longest edge <= "
                           f"{a.get('element_size_max', float('nan')):.3g} m; red: normals into the fluid", fontsize=10)
