@@ -2,6 +2,7 @@
 
     mpiexec -n R python tests/mpi/contract_run.py --out DIR --scene dam_break|bodies
                    --steps N1 N2 [--cuts c0 c1 ... cR] [--modes wide narrow no-gradient-exchange] [--serial]
+    mpiexec -n 3 python tests/mpi/contract_run.py --out DIR --scene bodies --sizes 3 2 1 --serial
 
 Each mode runs a fresh distributed simulation: N1 steps with rebalancing off
 (the unbalanced initial ``--cuts`` stay; particles migrate across them), then
@@ -38,7 +39,9 @@ def bodies_scene():
     from solver.boundaries import SurfaceElements
 
     base = dam_break_scene()
-    box = SurfaceElements.box(np.array([0.62, -0.01, 0.0]), np.array([0.70, 0.05, 0.05]), 0.5 * base.h, name="box")
+    # a block on the floor 2 cm ahead of the column, across the whole (quasi-2D) tank width: its side
+    # faces lie on the y mirror planes, its bottom on the floor; elements of half a smoothing length
+    box = SurfaceElements.box(np.array([0.52, 0.0, 0.0]), np.array([0.60, 0.04, 0.05]), 0.5 * base.h, name="box")
     return replace(base, bodies=box, name="dam_break_box")
 
 
@@ -58,6 +61,9 @@ def main(argv=None):
     ap.add_argument("--cuts", type=int, nargs="*", default=None)
     ap.add_argument("--modes", nargs="*", default=["wide"])
     ap.add_argument("--serial", action="store_true")
+    ap.add_argument("--sizes", type=int, nargs="*", default=None,
+                    help="run on sub-communicators of these sizes in turn (one launch, compiled once); the "
+                         "output names get the size: <mode>_<size>ranks.npz")
     a = ap.parse_args(argv)
     from solver import Simulation
     from solver.parallel import DistributedSimulation
@@ -72,6 +78,8 @@ def main(argv=None):
         for _ in range(n1 + n2):
             sim.advance()
         save(out / "serial.npz", sim.fluid, time=sim.time, steps=sim.step)
+    if a.sizes:
+        return run_sizes(a, comm, out, n1, n2, Simulation, DistributedSimulation)
     exchange_gradient = Halo.exchange_gradient
     for mode in a.modes:
         halo = "narrow" if mode == "no-gradient-exchange" else mode
@@ -90,6 +98,58 @@ def main(argv=None):
             save(out / f"{mode}.npz", g, time=sim.time, steps=sim.step, migrated_before_rebalance=migrated_before,
                  migrated=sim.migrated, rebalances=sim.rebalances, rebalance_moved=sim.rebalance_moved,
                  cuts_before=cuts_before, cuts_after=sim.decomposition.cuts)
+    return 0
+
+
+#: unbalanced starting cuts (cells of 0.042 m) of the long-column scenes: a cut in the front region
+#: (x = 0.46 m) that particles cross, and that the rebalance then moves back into the column
+SKEWED = {1: None, 2: [0, 11, 24], 3: [0, 5, 11, 24]}
+
+
+def sleeping_barrier(comm):
+    """A barrier whose waiting ranks sleep (MPICH spins in a plain one, stealing the 2 cores)."""
+    import time
+
+    req = comm.Ibarrier()
+    while not req.Test():
+        time.sleep(0.01)
+
+
+def run_sizes(a, comm, out, n1, n2, Simulation, DistributedSimulation):
+    """Each size in ``a.sizes`` on the first ``size`` ranks (the others wait, sleeping), then the serial run."""
+    rank = comm.Get_rank()
+    for size in a.sizes:
+        sub = comm.Split(0 if rank < size else 1, rank)
+        if rank < size:
+            sim = DistributedSimulation(SCENES[a.scene](), 1.0, sub, halo="wide", rebalance_threshold=np.inf,
+                                        cuts=SKEWED[size], progress_interval_s=0)
+            cuts_before = sim.decomposition.cuts.copy()
+            for _ in range(n1):
+                sim.advance()
+            migrated_before = sim.migrated
+            sim.rebalance_threshold = 0.05
+            for _ in range(n2):
+                sim.advance()
+            g = sim.gather()
+            if rank == 0:
+                forces = sim.body_forces() if getattr(sim.rhs, "bodies", None) is not None else {}
+                extra = {f"force_{k}": np.concatenate(v) for k, v in forces.items()}
+                save(out / f"wide_{size}ranks.npz", g, time=sim.time, steps=sim.step,
+                     migrated_before_rebalance=migrated_before, migrated=sim.migrated, rebalances=sim.rebalances,
+                     rebalance_moved=sim.rebalance_moved, cuts_before=cuts_before,
+                     cuts_after=sim.decomposition.cuts, **extra)
+            elif getattr(sim.rhs, "bodies", None) is not None:
+                sim.body_forces()  # collective
+        sleeping_barrier(comm)  # idle ranks sleep instead of spinning on the 2 cores
+        sub.Free()
+    if a.serial and rank == 0:
+        sim = Simulation(SCENES[a.scene](), 1.0, progress_interval_s=0)
+        for _ in range(n1 + n2):
+            sim.advance()
+        forces = sim.body_forces() if getattr(sim.rhs, "bodies", None) is not None else {}
+        save(out / "serial.npz", sim.fluid, time=sim.time, steps=sim.step,
+             **{f"force_{k}": np.concatenate(v) for k, v in forces.items()})
+    sleeping_barrier(comm)  # MPI_Finalize would spin while rank 0 runs the serial case
     return 0
 
 
