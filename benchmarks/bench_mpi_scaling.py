@@ -105,6 +105,22 @@ def worker(a):
         "rebuilds": sim.rebuilds,
     }
     if a.mpi:
+        # the exchange alone, after a barrier (no waiting for a slower neighbour): its pure cost
+        rhs, ex = sim.rhs, sim.rhs.ex
+        pure_state, pure_grad = [], []
+        for _ in range(20):
+            comm.Barrier()
+            t = time.perf_counter()
+            rhs.halo.exchange_state(ex, rhs.x, rhs.v, rhs.rho)
+            pure_state.append(time.perf_counter() - t)
+            comm.Barrier()
+            t = time.perf_counter()
+            rhs.halo.exchange_gradient(ex, rhs.grad)
+            pure_grad.append(time.perf_counter() - t)
+        res["exchange_state_s"] = statistics.median(pure_state)
+        res["exchange_gradient_s"] = statistics.median(pure_grad)
+        res["halo_rows_received_rank0"] = int(rhs.halo.n_halo)
+        res["halo_rows_sent_rank0"] = int(sum(len(i) for i in rhs.halo.send))
         total = sum(steps)
         local = np.array([rt["halo"], tm["migrate"], tm["rebalance"], rt["pass1"] + rt["pass2"],
                           rt["neighbours"], sim.rhs.halo.n_halo, sim.fluid.n,
@@ -189,9 +205,10 @@ def main(argv=None):
         r["speedup_vs_1x2"] = t12 / r["step_median_s"] if t12 else None
         comm = f"{100 * r['comm_share_mean']:.1f} % / {100 * r['comm_share_max']:.1f} %" if "comm_share_mean" in r else "-"
         reb = f"{100 * r['rebalance_share_max']:.2f} %" if "rebalance_share_max" in r else "-"
-        print(f"| {r['config']} | {r['step_median_s']:.3f} | {100 * r['efficiency_vs_1x1']:.0f} % | "
-              f"{r['speedup_vs_1x2']:.2f} | {comm} | {reb} | {r['loadavg_1min_start']:.2f} | "
-              f"{100 * r['steal_fraction']:.1f} % |")
+        eff = f"{100 * r['efficiency_vs_1x1']:.0f} %" if t11 else "-"
+        spd = f"{r['speedup_vs_1x2']:.2f}" if t12 else "-"
+        print(f"| {r['config']} | {r['step_median_s']:.3f} | {eff} | {spd} | {comm} | {reb} | "
+              f"{r['loadavg_1min_start']:.2f} | {100 * r['steal_fraction']:.1f} % |")
     a.out.parent.mkdir(parents=True, exist_ok=True)
     meta = {"dx": a.dx, "steps": a.steps, "scene": str(SCENE.relative_to(ROOT)), "cpus": os.cpu_count(),
             "date_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
