@@ -84,3 +84,16 @@ def test_serial_run_needs_no_mpi4py(tmp_path):
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd=REPO, timeout=180)
     assert r.returncode == 0, r.stderr
     assert json.loads((tmp_path / "o" / "run.json").read_text())["status"] == "completed"
+
+
+def test_a_blow_up_on_one_rank_stops_every_rank_like_the_serial_run(tmp_path):
+    """The guard is collective: same step, same particle ids, exit code 3 and last_good as in serial."""
+    bad = [*RUN, "--quiet", "--set", "numerics.density_bound=0.0055"]  # exceeded at the floor near x = 0
+    r1 = run_mpi(1, [*SHIPWAVE, *bad, "--out", tmp_path / "s"])
+    r2 = run_mpi(2, [*SHIPWAVE, *bad, "--out", tmp_path / "p"])
+    assert r1.returncode == 3 and r2.returncode == 3, (r1.stderr, r2.stderr)
+    e1 = json.loads((tmp_path / "s" / "run.json").read_text())["error"]
+    e2 = json.loads((tmp_path / "p" / "run.json").read_text())["error"]
+    assert e1 == e2 and "Run stopped at step" in e1
+    assert r2.stderr.count("Run stopped at step") == 2  # rank 0 only: the message and the final line
+    assert (tmp_path / "p" / "last_good.xdmf").exists()
