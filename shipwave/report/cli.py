@@ -1,6 +1,6 @@
 """``shipwave tables`` and ``shipwave report``: the campaign's tables and its HTML page.
 
-    shipwave tables --out DIR --run CASE:SCALE:RUN_DIR:BENCHMARK_TSV:CORES ...
+    shipwave tables --out DIR --run CASE:SCALE:RUN_DIR:BENCHMARK_TSV:RANKS ...
                     --compare CASE:SCALE:METRICS_JSON ... [--pending CASE:REASON ...]
     shipwave report --tables DIR/tables.json --out DIR/report.html
 
@@ -14,8 +14,9 @@ from pathlib import Path
 def add_parsers(sub):
     t = sub.add_parser("tables", help="Table I / III beside the seed, validation summary, error against run time")
     t.add_argument("--out", required=True, help="output folder (markdown, CSV, tables.json, error_vs_runtime.png)")
-    t.add_argument("--run", action="append", default=[], metavar="CASE:SCALE:RUN_DIR:BENCHMARK:CORES",
-                   help="one run: its folder, its Snakemake benchmark TSV and cores = threads x ranks (repeatable)")
+    t.add_argument("--run", action="append", default=[], metavar="CASE:SCALE:RUN_DIR:BENCHMARK:RANKS",
+                   help="one run: its folder, its Snakemake benchmark TSV and its MPI ranks (repeatable; "
+                        "threads are read from the run record)")
     t.add_argument("--compare", action="append", default=[], metavar="CASE:SCALE:METRICS_JSON",
                    help="one comparison's metrics.json (repeatable)")
     t.add_argument("--pending", action="append", default=[], metavar="CASE:REASON",
@@ -40,15 +41,15 @@ def main_tables(args) -> int:
     for item in args.run:
         parts = item.split(":")
         if len(parts) != 5:
-            return _bad("tables", f"--run {item}: expected CASE:SCALE:RUN_DIR:BENCHMARK_TSV:CORES.")
-        case, scale, run_dir, bench, cores = parts
+            return _bad("tables", f"--run {item}: expected CASE:SCALE:RUN_DIR:BENCHMARK_TSV:RANKS.")
+        case, scale, run_dir, bench, ranks = parts
         if not (Path(run_dir) / "run.json").is_file():
             return _bad("tables", f"--run {item}: {Path(run_dir) / 'run.json'} not found. Fix: run the case first.")
         try:
-            cores = int(cores)
+            ranks = int(ranks)
         except ValueError:
-            return _bad("tables", f"--run {item}: CORES must be an integer (threads x MPI ranks).")
-        camp.runs.append(RunEntry(case, scale, Path(run_dir), Path(bench) if bench else None, cores))
+            return _bad("tables", f"--run {item}: RANKS must be an integer (MPI ranks of the run).")
+        camp.runs.append(RunEntry(case, scale, Path(run_dir), Path(bench) if bench else None, ranks))
     for item in args.compare:
         parts = item.split(":", 2)
         if len(parts) != 3 or not Path(parts[2]).is_file():

@@ -2,8 +2,8 @@
 
 Inputs are the products of the earlier stages: per run its ``run.json``
 (particles, dx, status) and Snakemake ``benchmark:`` TSV (wall time ``s``),
-and per comparison its ``metrics.json``.  Core-hours = wall time x threads x
-MPI ranks / 3600.  A case that is configured but not run, or a seed case
+and per comparison its ``metrics.json``.  Core-hours = wall time x threads (the
+``--threads`` of the recorded command line) x MPI ranks / 3600.  A case that is configured but not run, or a seed case
 that has no counterpart yet, gets a row that says "not run" -- never a value.
 """
 import csv
@@ -23,7 +23,21 @@ class RunEntry:
     scale: str
     run_dir: Path
     benchmark: Path
-    cores: int
+    ranks: int
+
+    @property
+    def cores(self):
+        """Cores used = numba threads (``--threads`` of the recorded command line) x MPI ranks; None if unknown."""
+        rec = self.record()
+        argv = (rec.get("provenance") or {}).get("argv") or []
+        threads = rec.get("threads")
+        if "--threads" in argv[:-1]:
+            threads = argv[argv.index("--threads") + 1]
+        ranks = rec.get("mpi_ranks") or self.ranks
+        try:
+            return int(threads) * int(ranks)
+        except (TypeError, ValueError):
+            return None
 
     def record(self):
         p = self.run_dir / "run.json" if self.run_dir.is_dir() else self.run_dir
@@ -142,8 +156,9 @@ def error_vs_runtime(camp):
             continue
         rec = run.record()
         wall, src = run.wall_s()
+        cores = run.cores
         rows.append([case, scale, path.parent.name, prim, row["value"], row["unit"], rec["scene"]["dx"],
-                     rec.get("n_particles"), wall, src, run.cores, wall * run.cores / 3600.0])
+                     rec.get("n_particles"), wall, src, cores, None if cores is None else wall * cores / 3600.0])
     for case, reason in camp.pending:
         rows.append([case, None, None, None, None, None, None, None, None, NOT_RUN, None, None])
     return header, rows

@@ -1,0 +1,52 @@
+# The default campaign: the validation cases that exist, at coarse scales (README: about 10 minutes
+# on 2 cores).  Schema with every key: config/config.schema.yaml.  Paths are relative to the
+# repository root.  Each case runs once per scale (dx multiplier); `set` holds its numerics
+# overrides (changing them re-runs only that case's chain).
+solver:
+  threads: 2           # numba threads per rank (NUMBA_NUM_THREADS)
+  mpi_tasks: 1         # MPI ranks; > 1 launches "mpi_launcher -n N shipwave run ..."
+  mpi_launcher: mpiexec
+
+cases:
+  dam_break_quasi2d:   # Martin & Moyce 1952, quasi-2D slab between mirror walls
+    scene: config/cases/dam_break_quasi2d.yaml
+    scales: [4, 2]     # a/dx = 5, 10
+    set: {run.snapshot_interval: 0.0075}
+    extract: {cuts: [0.01], probes: {x0p2: [0.2, 0.01], x0p4: [0.4, 0.01]}}
+    compare:
+      front:
+        kind: front
+        column_width: 0.1
+        targets: {rms_Z: 0.6}   # the coarse-resolution bound of tests/verification/test_dam_break.py
+
+  dam_break_3d:        # the same column in a 0.1 m wide box, 3D
+    scene: config/cases/dam_break_3d.yaml
+    scales: [2, 1]     # a/dx = 5, 10
+    set: {run.snapshot_interval: 0.0075}
+    compare:
+      front:
+        kind: front
+        column_width: 0.1
+        targets: {rms_Z: 0.6}
+
+  hydrostatic_tank:    # still water, t sqrt(g/H) = 50
+    scene: config/cases/hydrostatic_tank.yaml
+    scales: [2]        # dx = 0.02 m, 1000 particles
+    compare:
+      still_water:
+        kind: hydrostatic
+        depth: 0.2
+        # bounds of tests/verification/test_hydrostatic_tank.py
+        targets: {bottom_pressure_rel_error: 0.01, surface_drift_dx: 0.5}
+
+  spheric_test2:       # SPHERIC Test 2 (Kleefsman 2005): enable when its scene file lands
+    enabled: false
+    pending_reason: "scene config/cases/spheric_test2.yaml not in the repository yet"
+    scene: config/cases/spheric_test2.yaml
+    scales: [2]
+    in_run_probes: true          # its run writes probes.csv (H1..H4 heights, P1..P8 pressures)
+    compare:
+      gauges:
+        kind: series
+        sim: probes
+        mapping: config/reference/spheric_test2.yaml

@@ -1,0 +1,48 @@
+# The campaign tables (seed Table I / III beside ours, validation summary, error against run time)
+# and the HTML report.  Cases with enabled: false appear as "not run" rows.
+
+
+localrules:
+    tables,
+    report,
+
+
+rule tables:
+    input:
+        metrics=[f"results/{c}/{s}/compare/{n}/metrics.json" for c, s, n in COMPARES],
+        records=[f"results/{c}/{s}/run/run.json" for c, s in RUNS],
+        benchmarks=[f"results/{c}/{s}/benchmarks/run.tsv" for c, s in RUNS],
+    output:
+        json="results/report/tables.json",
+        summary="results/report/validation_summary.md",
+        runtime="results/report/error_vs_runtime.md",
+        runtime_plot="results/report/error_vs_runtime.png",
+        table_I="results/report/table_I.md",
+        table_III="results/report/table_III.md",
+    params:
+        args=tables_args,
+    log:
+        "results/report/logs/tables.log",
+    benchmark:
+        "results/report/benchmarks/tables.tsv"
+    conda:
+        "envs/shipwave.yaml"
+    shell:
+        "shipwave tables --out results/report {params.args} > {log} 2>&1"
+
+
+rule report:
+    input:
+        tables="results/report/tables.json",
+    output:
+        html="results/report/report.html",
+    params:
+        title=config["report"]["title"],
+    log:
+        "results/report/logs/report.log",
+    benchmark:
+        "results/report/benchmarks/report.tsv"
+    conda:
+        "envs/shipwave.yaml"
+    shell:
+        "shipwave report --tables {input.tables} --out {output.html} --title {params.title:q} > {log} 2>&1"

@@ -1,0 +1,49 @@
+# The solver: one `shipwave run` per case and scale.  Threads and MPI ranks are declared as
+# resources (override with --set-threads run=N / --set-resources run:tasks=N, or a profile);
+# NUMBA_NUM_THREADS is set explicitly because Snakemake only sets OMP_NUM_THREADS and friends.
+# `mpi_slots` (= ranks x threads) lets a local run limit concurrent MPI jobs: --resources mpi_slots=2.
+# Stale snapshots of an earlier run are removed first (the XDMF index lists only the new ones).
+
+RUN_SHELL = (
+    "rm -rf {params.out}/snapshots; "
+    "NUMBA_NUM_THREADS={threads} {params.launch} shipwave run {input.scene} --out {params.out} "
+    "--scale {wildcards.scale} --threads {threads} {params.sets} --quiet > {log} 2>&1"
+)
+
+
+rule run:
+    input:
+        scene=scene_file,
+    output:
+        record="results/{case}/{scale}/run/run.json",
+        diagnostics="results/{case}/{scale}/run/diagnostics.csv",
+        index="results/{case}/{scale}/run/particles.xdmf",
+    params:
+        out=run_dir,
+        sets=run_sets,
+        launch=launch,
+    wildcard_constraints:
+        case=_alt(PLAIN_CASES),
+    log:
+        "results/{case}/{scale}/logs/run.log",
+    benchmark:
+        "results/{case}/{scale}/benchmarks/run.tsv"
+    threads: threads_of
+    resources:
+        mpi=mpi_of,
+        tasks=tasks_of,
+        mpi_slots=lambda wc, threads: threads * tasks_of(wc),
+    conda:
+        "envs/shipwave.yaml"
+    shell:
+        RUN_SHELL
+
+
+use rule run as run_probes with:
+    output:
+        record="results/{case}/{scale}/run/run.json",
+        diagnostics="results/{case}/{scale}/run/diagnostics.csv",
+        index="results/{case}/{scale}/run/particles.xdmf",
+        probes="results/{case}/{scale}/run/probes.csv",
+    wildcard_constraints:
+        case=_alt(PROBE_CASES),
