@@ -94,7 +94,17 @@ def run_scene(cfg, out, quiet=False):
     if not quiet:
         print(f"shipwave: {cfg.name}: {scene.fluid.n} fluid particles, dx = {scene.dx:g} m, "
               f"h = {scene.h:g} m, c0 = {scene.eos.c0:.4g} m/s, t_end = {cfg.run.t_end:g} s -> {out}", flush=True)
-    return sim.run()
+    probes = None
+    if cfg.probes:  # in-run wave gauges and pressure sensors -> probes.csv
+        from .extract.images import walls_from_scene
+        from .probes import ProbeRecorder
+
+        probes = ProbeRecorder(cfg.probes, Path(out) / "probes.csv", walls_from_scene(cfg.to_dict()), scene.dx)
+        sim.add_callback(probes, cfg.run.diagnostics_interval)
+    rec = sim.run()
+    if probes is not None:
+        probes.finish()
+    return rec
 
 
 def _check_out(out):

@@ -14,6 +14,8 @@ from solver.kernels import get_kernel
 from solver.terms import (AntuonoDensityDiffusion, ArtificialViscosity, Continuity, Gravity, LinearEOS,
                           MolteniColagrossiDensityDiffusion, PressureGradient)
 
+from .bodies import body_elements, remove_inside
+
 _DIFFUSION = {
     "antuono": AntuonoDensityDiffusion,
     "molteni_colagrossi": MolteniColagrossiDensityDiffusion,
@@ -45,7 +47,8 @@ def build_scene(cfg) -> Scene:
         blk = hydrostatic_block(np.array(b.min), np.array(b.max), num.dx, phys.rho0, phys.c0, g_abs, first_id=first)
         first += blk.n
         blocks.append(blk)
-    fluid = concatenate(blocks)
+    bodies = body_elements(cfg)
+    fluid = remove_inside(concatenate(blocks), bodies, num.dx)
     walls = None
     if cfg.walls:
         walls = MirrorWalls([WallPlane.of(w.axis, w.side, w.position) for w in cfg.walls], phys.gravity)
@@ -60,6 +63,8 @@ def build_scene(cfg) -> Scene:
         pair_terms=pair,
         body_terms=body,
         walls=walls,
+        bodies=bodies,
+        body_pressure_form=num.body_pressure_form,
         gravity=tuple(phys.gravity),
         domain_lo=np.array(cfg.domain.min, dtype=float),
         domain_hi=np.array(cfg.domain.max, dtype=float),

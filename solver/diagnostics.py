@@ -20,6 +20,25 @@ UNITS = {
 }
 
 
+def body_columns(names):
+    """Diagnostics columns of the pressure force [N] and moment [N m] on each body."""
+    return [f"{q}_{name}_{a}" for name in names for q in ("force", "moment") for a in "xyz"]
+
+
+def body_units(names):
+    return {c: ("N" if c.startswith("force") else "N m") for c in body_columns(names)}
+
+
+def body_values(forces) -> dict:
+    """Columns of :func:`body_columns` from ``{name: (force, moment)}``."""
+    row = {}
+    for name, (f, m) in forces.items():
+        for a, k in enumerate("xyz"):
+            row[f"force_{name}_{k}"] = float(f[a])
+            row[f"moment_{name}_{k}"] = float(m[a])
+    return row
+
+
 def measure(step, time, dt, fluid, gravity, eos, fallbacks, n_ghost, wall_corrections=0) -> dict:
     """One row of the diagnostics table for the current state."""
     m = fluid.m

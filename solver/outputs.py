@@ -11,7 +11,6 @@
 """
 import sys
 
-from .diagnostics import COLUMNS, UNITS
 
 
 class NullOutputs:
@@ -52,7 +51,7 @@ class RunOutputs(NullOutputs):
         out.mkdir(parents=True, exist_ok=True)
         self.snapshots = SnapshotWriter(out, prefix="particles")
         self._last_good_writer = lambda: SnapshotWriter(out, prefix="last_good")
-        self.table = DiagnosticsWriter(out / "diagnostics.csv", COLUMNS, units=UNITS)
+        self.table = DiagnosticsWriter(out / "diagnostics.csv", sim.columns, units=sim.units)
         self.record = RunRecord(out / "run.json", {"provenance": provenance(), "scene": sim.scene.summary(),
                                                    **sim.extra_record})
         self.stream = sim.stream

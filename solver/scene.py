@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .boundaries import MirrorWalls
+from .boundaries import BoundaryIntegralWalls, MirrorWalls, SurfaceElements
 from .kernels import Kernel
 from .particles import FluidParticles
 from .rhs import RightHandSide
@@ -27,6 +27,8 @@ class Scene:
     eos : linear equation of state (gives c0 and rho0).
     pair_terms, body_terms : term objects of :mod:`solver.terms`.
     walls : planar mirror walls, or None.
+    bodies : surface elements of the fixed bodies (boundary-integral walls), or None.
+    body_pressure_form : "symmetric" (p_j + p_i) or "difference" (p_j - p_i) next to bodies.
     gravity : acceleration vector [m/s^2] (for energies and ghosts).
     domain_lo, domain_hi : the box particles may not leave [m].
     cfl : acoustic CFL number on h.
@@ -43,6 +45,8 @@ class Scene:
     pair_terms: list
     body_terms: list
     walls: MirrorWalls = None
+    bodies: SurfaceElements = None
+    body_pressure_form: str = "difference"
     gravity: tuple = (0.0, 0.0, -9.81)
     domain_lo: np.ndarray = field(default_factory=lambda: np.full(3, -np.inf))
     domain_hi: np.ndarray = field(default_factory=lambda: np.full(3, np.inf))
@@ -56,8 +60,13 @@ class Scene:
         return Constants(h=self.h, c0=self.eos.c0, rho0=self.eos.rho0)
 
     def build_rhs(self) -> RightHandSide:
+        bodies = None
+        if self.bodies is not None:
+            bodies = BoundaryIntegralWalls(self.bodies, self.kernel, self.h, self.gravity, mirror_walls=self.walls,
+                                           reach=self.kernel.support * self.h + self.skin,
+                                           pressure_form=self.body_pressure_form)
         return RightHandSide(self.kernel, self.h, self.pair_terms, self.body_terms, self.eos, self.constants,
-                             walls=self.walls, skin=self.skin, dx=self.dx)
+                             walls=self.walls, skin=self.skin, dx=self.dx, bodies=bodies)
 
     def summary(self) -> dict:
         """Short JSON-able description for run.json."""
@@ -74,4 +83,9 @@ class Scene:
             "skin": self.skin,
             "terms": [repr(t) for t in self.pair_terms + self.body_terms],
             "walls": [] if self.walls is None else [f"{'xyz'[w.axis]}{w.side}@{w.position:g}" for w in self.walls.planes],
+            "bodies": [] if self.bodies is None else [
+                {"name": name, "n_elements": int((self.bodies.body == b).sum()),
+                 "area": float(self.bodies.area[self.bodies.body == b].sum())}
+                for b, name in enumerate(self.bodies.body_names)],
+            "body_pressure_form": None if self.bodies is None else self.body_pressure_form,
         }

@@ -100,6 +100,8 @@ class Simulation:
         self.integrator.finish_step(self.fluid, self.rhs, dt, before_stage=self._check_stage)
         if s.walls is not None:
             self.wall_corrections += s.walls.enforce_no_penetration(self.fluid.x, self.fluid.v, 0.25 * s.dx)
+        if self.rhs.bodies is not None:  # the elements' footprints: method_notes §4.5, d_min = 0.3 dx
+            self.wall_corrections += self.rhs.bodies.enforce_no_penetration(self.fluid.x, self.fluid.v, 0.3 * s.dx)
         self.time += dt
         self.step += 1
         self.timers["steps"] += wallclock.perf_counter() - t0
@@ -180,10 +182,33 @@ class Simulation:
                     s.domain_lo, s.domain_hi, initial=initial)
 
     def _measure(self) -> dict:
-        return diagnostics.measure(
+        row = diagnostics.measure(
             self.step, self.time, self.dt, self.fluid, self.scene.gravity, self.scene.eos,
             self.rhs.fallback_count, self.rhs.n_ghost, self.wall_corrections,
         )
+        if self.rhs.bodies is not None:
+            row.update(diagnostics.body_values(self.body_forces()))
+        return row
+
+    @property
+    def columns(self):
+        """Diagnostics columns of this scene (the bodies' forces and moments when it has bodies)."""
+        if self.rhs.bodies is None:
+            return list(diagnostics.COLUMNS)
+        return diagnostics.COLUMNS + diagnostics.body_columns(self.rhs.bodies.names)
+
+    @property
+    def units(self):
+        if self.rhs.bodies is None:
+            return dict(diagnostics.UNITS)
+        return {**diagnostics.UNITS, **diagnostics.body_units(self.rhs.bodies.names)}
+
+    def body_forces(self) -> dict:
+        """Pressure force and moment on each body for the current state: ``{name: (F [N], M [N m])}``."""
+        if self.rhs.table is None:
+            self._maybe_rebuild(max_norm(self.fluid.v))
+        self.rhs.refresh_wall_pressure(self.fluid.x, self.fluid.v, self.fluid.rho, self.fluid.m)
+        return self.rhs.bodies.forces()
 
     def _fields(self, fluid=None) -> dict:
         f = self.fluid if fluid is None else fluid

@@ -26,6 +26,15 @@ walls:                             # required ([] for none); free-slip mirror wa
 fluid:                             # required, >= 1 block, filled on a cubic lattice of spacing dx
   - box: {min: [0.0, 0.0, 0.0], max: [0.1, 0.02, 0.2]}   # m; inside the walls, >= dx thick
 
+# bodies: []                       # optional, default []: fixed bodies imposed by boundary integrals
+#   - name: box                    #   name (force_<name>_x.. columns of diagnostics.csv) and ONE shape:
+#     box: {min: [0.3, 0.0, 0.0], max: [0.35, 0.02, 0.05]}        # a box, m
+#     wigley: {length: 1.0, beam: 0.186, draft: 0.063, freeboard: null, position: [0.5, 0.0, 0.1]}
+#     file: hulls/wigley.h5        #   or a file written by `shipwave hull` (relative to this file)
+#     element_size: null           #   m, <= 0.5 h; default null -> 0.5 h
+# probes: []                       # optional, default []: sampled every diagnostics_interval -> probes.csv
+#   - {name: H1, quantity: height, position: [0.3, 0.01, 0.0]}   # quantity: height (m) | pressure (Pa)
+
 physics:                           # optional section
   rho0: 1000.0                     # reference density, kg/m^3, > 0; default 1000
   gravity: [0.0, 0.0, -9.81]       # m/s^2; default [0, 0, -9.81]
@@ -47,6 +56,7 @@ numerics:                          # required section
   alpha: 0.01                      # artificial viscosity, >= 0; default 0.01
   neighbour_skin: 0.05             # Verlet skin / kernel support radius, [0, 1]; default 0.05
   density_bound: 0.2               # stop if max |rho - rho0|/rho0 exceeds this, (0, 1]; default 0.2
+  body_pressure_form: difference   # next to bodies: difference | symmetric; default difference
 
 run:                               # required section
   t_end: 0.3                       # physical end time, s, > 0; REQUIRED

@@ -22,6 +22,7 @@ def semantic_problems(d: dict, scale: float) -> list[Problem]:
         return probs
     probs += _wall_problems(d)
     probs += _fluid_problems(d, scale)
+    probs += _body_problems(d)
     if not probs:  # c0 derivation needs sane fluid blocks
         probs += _c0_problems(d)
     return probs
@@ -111,6 +112,34 @@ def _fluid_problems(d: dict, scale: float) -> list[Problem]:
                     f"{show(common[1])} m); particles there would be created twice",
                     "make the blocks touch at a face at most, e.g. split the region into "
                     "non-overlapping boxes"))
+    return out
+
+
+def _body_problems(d: dict) -> list[Problem]:
+    out, names = [], {}
+    h = d["numerics"]["dx"] * d["numerics"]["h_over_dx"]
+    for j, b in enumerate(d.get("bodies", [])):
+        kinds = [k for k in ("box", "wigley", "file") if k in b]
+        if len(kinds) != 1:
+            out.append(Problem(
+                ("bodies", j),
+                f"body {b['name']!r} gives {len(kinds)} shapes ({', '.join(kinds) or 'none'})",
+                "give exactly one of box: {min, max}, wigley: {length, beam, draft, position} or file: PATH"))
+        if b["name"] in names:
+            out.append(Problem(("bodies", j, "name"), f"duplicate body name {b['name']!r} (also bodies[{names[b['name']]}])",
+                               "give every body its own name"))
+        names.setdefault(b["name"], j)
+        es = b.get("element_size")
+        if es is not None and es > 0.5 * h * (1 + 1e-9):
+            out.append(Problem(("bodies", j, "element_size"),
+                               f"{show(es)} m is larger than 0.5 h = {show(0.5 * h)} m (method_notes §4.3: the wall "
+                               "terms lose accuracy quickly above that)",
+                               f"use at most {show(0.5 * h)} m, or null for 0.5 h"))
+        if "box" in b:
+            lo, hi = b["box"]["min"], b["box"]["max"]
+            if not all(hi[i] > lo[i] for i in range(3)):
+                out.append(Problem(("bodies", j, "box", "max"), "must be > box.min on every axis",
+                                   "make every component of max larger than the matching min"))
     return out
 
 

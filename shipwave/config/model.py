@@ -69,6 +69,34 @@ class FluidBlock:
 
 
 @dataclass(frozen=True)
+class Body:
+    """A fixed body imposed by boundary integrals: ``kind`` box | wigley | file and its parameters."""
+    name: str
+    kind: str
+    params: tuple          # sorted (key, value) pairs of the kind's mapping (file: (("path", abs path),))
+    element_size: Any      # m, or None for 0.5 h
+
+    def param(self, key, default=None):
+        return dict(self.params).get(key, default)
+
+    def to_dict(self) -> dict:
+        spec = dict(self.params)
+        value = spec["path"] if self.kind == "file" else {k: _plain(v) for k, v in spec.items()}
+        return {"name": self.name, self.kind: value, "element_size": self.element_size}
+
+
+@dataclass(frozen=True)
+class Probe:
+    """A probe sampled during the run: quantity height [m] or pressure [Pa] at position [m]."""
+    name: str
+    quantity: str
+    position: Vec3
+
+    def to_dict(self) -> dict:
+        return {"name": self.name, "quantity": self.quantity, "position": list(self.position)}
+
+
+@dataclass(frozen=True)
 class Physics:
     rho0: float           # kg/m^3
     gravity: Vec3          # m/s^2
@@ -97,6 +125,7 @@ class Numerics:
     alpha: float
     neighbour_skin: float   # fraction of the kernel support radius
     density_bound: float    # max |rho-rho0|/rho0
+    body_pressure_form: str = "difference"  # 'difference' | 'symmetric' (next to bodies)
 
     @property
     def h(self) -> float:
@@ -129,6 +158,8 @@ class SceneConfig:
     numerics: Numerics
     run: RunSettings
     source: Path                 # the scene file, as given to load_scene
+    bodies: tuple = ()           # Body, ...
+    probes: tuple = ()           # Probe, ...
     scale: float = 1.0           # dx multiplier that was applied
     overrides: tuple[tuple[str, Any], ...] = field(default=(), compare=False, hash=False)
 
@@ -147,6 +178,8 @@ class SceneConfig:
             "domain": self.domain.to_dict(),
             "walls": [w.to_dict() for w in self.walls],
             "fluid": [b.to_dict() for b in self.fluid],
+            "bodies": [b.to_dict() for b in self.bodies],
+            "probes": [p.to_dict() for p in self.probes],
             "physics": self.physics.to_dict(),
             "numerics": self.numerics.to_dict(),
             "run": self.run.to_dict(),

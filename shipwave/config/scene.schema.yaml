@@ -107,6 +107,75 @@ properties:
         box:
           $ref: "#/$defs/box"
           description: "The block's axis-aligned box, m. Required."
+  bodies:
+    type: array
+    default: []
+    description: >-
+      Fixed solid bodies imposed by boundary integrals over their surface
+      elements (method_notes §4).  Each body is exactly one of: a box, a
+      parametric Wigley hull, or a shipwave-hull HDF5 file written by
+      `shipwave hull`.  Fluid particles inside a body or closer than dx/2 to it
+      are removed from the initial fill.  Optional, default [] (no body: no
+      boundary-integral code).
+    x-fix: "give a list of bodies, e.g. bodies: [{name: box, box: {min: [0, 0, 0], max: [0.1, 0.1, 0.1]}}]"
+    items:
+      type: object
+      additionalProperties: false
+      required: [name]
+      x-fix: "write each body as {name: NAME, box: {...}} or {name: NAME, wigley: {...}} or {name: NAME, file: PATH}"
+      properties:
+        name:
+          type: string
+          pattern: "^[A-Za-z0-9_]+$"
+          description: "Body name (used in the force columns of diagnostics.csv). Required."
+          x-fix: "use only letters, digits and '_'"
+          examples: [box]
+        box:
+          $ref: "#/$defs/box"
+          description: "A closed axis-aligned box body, m (structured near-square elements)."
+        wigley:
+          type: object
+          additionalProperties: false
+          description: >-
+            A Wigley hull y = +-B/2 (1-(2x/L)^2)(1-(z/T)^2), design waterline at
+            position[2], midship at position[0:2]; closed by a deck lid at
+            freeboard above the waterline.
+          x-fix: "give {length: L, beam: B, draft: T, position: [x, y, z_waterline]} in metres"
+          properties:
+            length: {type: number, exclusiveMinimum: 0, default: 1.0, description: "L, m. Default 1.", x-fix: "give a length in metres"}
+            beam: {type: number, exclusiveMinimum: 0, default: 0.186, description: "B, m. Default 0.186.", x-fix: "give a beam in metres"}
+            draft: {type: number, exclusiveMinimum: 0, default: 0.063, description: "T, m. Default 0.063.", x-fix: "give a draft in metres"}
+            freeboard: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "Deck height above the waterline, m. Default null: T/2.", x-fix: "give a height in metres or null"}
+            position: {$ref: "#/$defs/vec3", default: [0.0, 0.0, 0.0], description: "Midship point on the design waterline [x, y, z], m. Default [0, 0, 0]."}
+        file:
+          type: string
+          description: "A shipwave-hull HDF5 file (from `shipwave hull`), relative to the scene file's folder or absolute."
+          x-fix: "give the path of a file written by `shipwave hull ... --out FILE.h5`"
+          examples: [hulls/wigley.h5]
+        element_size:
+          type: [number, "null"]
+          exclusiveMinimum: 0
+          default: null
+          description: "Target element size, m (box and wigley only; <= 0.5 h). Default null: 0.5 h."
+          x-fix: "give a size in metres, at most half the smoothing length, or null"
+  probes:
+    type: array
+    default: []
+    description: >-
+      Probes sampled during the run at the diagnostics interval and written to
+      probes.csv: `height` gives the free-surface elevation above the point's
+      (x, y) by the colour-function level set (method_notes §8.2), `pressure`
+      the Shepard-interpolated pressure at the point.  Optional, default [].
+    x-fix: "give a list of {name: H1, quantity: height|pressure, position: [x, y, z]}"
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, quantity, position]
+      x-fix: "write each probe as {name: NAME, quantity: height|pressure, position: [x, y, z]}"
+      properties:
+        name: {type: string, pattern: "^[A-Za-z0-9_]+$", description: "Probe name (column prefix). Required.", x-fix: "use only letters, digits and '_'"}
+        quantity: {enum: [height, pressure], description: "height (m) or pressure (Pa). Required.", x-fix: "use height or pressure"}
+        position: {$ref: "#/$defs/vec3", description: "Probe point, m (for height only x and y matter). Required."}
   physics:
     type: object
     additionalProperties: false
@@ -226,6 +295,16 @@ properties:
         description: "Blow-up guard: the run stops if max |rho - rho0|/rho0 exceeds this, in (0, 1]. Default 0.2."
         x-fix: "give a fraction in (0, 1]"
         examples: [0.2]
+      body_pressure_form:
+        enum: [difference, symmetric]
+        default: difference
+        description: >-
+          Pressure gradient next to bodies: difference ((p_j - p_i), removes the
+          spurious force of the discrete/continuous Shepard mismatch,
+          method_notes §4.4; measured in docs/validation.md) or symmetric
+          ((p_j + p_i), the seed's form).  Default difference.
+        x-fix: "use difference or symmetric"
+        examples: [difference]
   run:
     type: object
     additionalProperties: false

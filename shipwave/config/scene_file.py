@@ -19,7 +19,7 @@ import yaml
 
 from .checks import derive_c0, scene_warnings, semantic_problems
 from .errors import Problem, SceneError, a_type_name, join_path, show
-from .model import (AXES, Domain, FluidBlock, Numerics, Physics, RunSettings, SceneConfig,
+from .model import (AXES, Body, Domain, FluidBlock, Probe, Numerics, Physics, RunSettings, SceneConfig,
                     Wall)
 from .schema import fill_defaults, schema_problems
 from .yaml_io import _SceneLoader, read_scene_yaml
@@ -203,6 +203,8 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
                        (dom.min if w["side"] == "min" else dom.max)[AXES.index(w["axis"])])
                   for w in d["walls"])
     fluid = tuple(FluidBlock(_v3(b["box"]["min"]), _v3(b["box"]["max"])) for b in d["fluid"])
+    bodies = tuple(_body(b, source) for b in d.get("bodies", []))
+    probes = tuple(Probe(p["name"], p["quantity"], _v3(p["position"])) for p in d.get("probes", []))
     ph = d["physics"]
     c0_derived = ph["c0"] is None
     physics = Physics(rho0=float(ph["rho0"]), gravity=_v3(ph["gravity"]),
@@ -220,4 +222,15 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
         progress_interval_s=float(run["progress_interval_s"]))
     return SceneConfig(name=d["name"], description=d["description"], domain=dom, walls=walls,
                        fluid=fluid, physics=physics, numerics=numerics, run=settings,
-                       source=source, scale=scale, overrides=applied)
+                       source=source, scale=scale, overrides=applied, bodies=bodies, probes=probes)
+
+
+def _body(b: dict, source: Path) -> Body:
+    kind = next(k for k in ("box", "wigley", "file") if k in b)
+    if kind == "file":
+        path = Path(b["file"])
+        params = (("path", str(path if path.is_absolute() else (Path(source).parent / path).resolve())),)
+    else:
+        params = tuple(sorted((k, tuple(v) if isinstance(v, list) else v) for k, v in b[kind].items()))
+    es = b.get("element_size")
+    return Body(b["name"], kind, params, None if es is None else float(es))

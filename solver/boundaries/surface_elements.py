@@ -156,6 +156,33 @@ class SurfaceElements:
         return SurfaceElements(np.concatenate(cs), np.concatenate(ars), np.concatenate(ns), np.concatenate(ids),
                                names, closed)
 
+    @staticmethod
+    def box(lo, hi, element_size: float, name: str = "box") -> "SurfaceElements":
+        """A closed axis-aligned box [lo, hi] [m] tiled by rectangles of sides <= ``element_size``.
+
+        A structured tiling of near-square elements is what the square-patch solid
+        angle represents best (the patches tile each face exactly)."""
+        lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+        cs, ars, ns = [], [], []
+        for ax in range(3):
+            u, w = [b for b in range(3) if b != ax]
+            nu = max(1, int(np.ceil((hi[u] - lo[u]) / element_size - 1e-9)))
+            nw = max(1, int(np.ceil((hi[w] - lo[w]) / element_size - 1e-9)))
+            du, dw = (hi[u] - lo[u]) / nu, (hi[w] - lo[w]) / nw
+            gu, gw = np.meshgrid(lo[u] + du * (0.5 + np.arange(nu)), lo[w] + dw * (0.5 + np.arange(nw)),
+                                 indexing="ij")
+            for pos, sgn in ((lo[ax], -1.0), (hi[ax], 1.0)):
+                c = np.zeros((gu.size, 3))
+                c[:, ax], c[:, u], c[:, w] = pos, gu.ravel(), gw.ravel()
+                nrm = np.zeros((gu.size, 3))
+                nrm[:, ax] = sgn
+                cs.append(c)
+                ns.append(nrm)
+                ars.append(np.full(gu.size, du * dw))
+        c = np.concatenate(cs)
+        return SurfaceElements(c, np.concatenate(ars), np.concatenate(ns), np.zeros(c.shape[0], dtype=np.int64),
+                               [name], [True])
+
     def real(self) -> np.ndarray:
         """Mask of the elements that belong to a body (not mirror images)."""
         return self.body >= 0

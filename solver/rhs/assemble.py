@@ -167,6 +167,11 @@ class RightHandSide:
         self.pairs_evaluated += int(self.npairs.sum()) * (2 if self.needs_gradient else 1)
         self.timers["pass2"] += time.perf_counter() - t2
 
+    def refresh_wall_pressure(self, x, v, rho, m) -> None:
+        """Wall pressures of the bodies' elements for the state ``(x, v, rho)`` (for forces at output times)."""
+        self._load(x, v, rho, m)
+        self.bodies.update_pressure(self.x, self.p, self.rho, self.V, self.inv_h)
+
     def memory_bytes(self) -> int:
         """Bytes held by the particle arrays and the neighbour table."""
         arrays = [self.x, self.v, self.rho, self.p, self.V, self.grad, self.lam, self.fallback, self.npairs]

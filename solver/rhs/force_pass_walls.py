@@ -19,12 +19,18 @@ the others (δ and α terms: no wall contribution, not renormalised).
 (method_notes §4.4 fallback): it equals the symmetric form plus
 :math:`2p_i\boldsymbol\epsilon_i/(\rho_i\gamma_i)` with the discrete mismatch
 :math:`\boldsymbol\epsilon_i=\sum_j\nabla_iW_{ij}V_j-\sum_sW_{is}S_s\mathbf n_s`, so it
-removes the spurious lattice force at depth.  Far from bodies (no element
+removes the spurious lattice force at depth.  It is blended in with
+:math:`\beta=\min(1,(1-\gamma_i)/0.05)` so that the force is continuous where the
+first element enters a particle's support.  Far from bodies (no element
 within reach) :math:`\gamma_i=1` and the pass is the plain pass 2.
 """
 from .._jit import njit, prange
 
 from ..boundaries.boundary_integrals import GAMMA_MIN
+
+#: the difference form is blended in over 1 - gamma in [0, DIFFERENCE_BLEND] (gamma = 0.95 at d ~ 1.1 h)
+DIFFERENCE_BLEND = 0.05
+INV_BLEND = 1.0 / DIFFERENCE_BLEND
 
 
 def make_force_pass_walls(grad_factor, pair_renorm, pair_plain, body, element_sums, difference_form):
@@ -79,9 +85,12 @@ def make_force_pass_walls(grad_factor, pair_renorm, pair_plain, body, element_su
                 fy += py + pi * gy
                 fz += pz + pi * gz
                 if difference_form:
-                    fx += 2.0 * pi * (sx - gx)
-                    fy += 2.0 * pi * (sy - gy)
-                    fz += 2.0 * pi * (sz - gz)
+                    # blended in with 1 - gamma so that the force stays continuous where a particle's
+                    # first element enters its support (gamma = 1 there)
+                    beta = 2.0 * pi * min(1.0, (1.0 - gam) * INV_BLEND)
+                    fx += beta * (sx - gx)
+                    fy += beta * (sy - gy)
+                    fz += beta * (sz - gz)
             gamma[i] = gam
             inv_g = 1.0 / max(gam, GAMMA_MIN)
             b0, b1, b2 = body(i, x, v, par)

@@ -193,7 +193,8 @@ def test_schema_is_valid_2020_12_and_documents_every_key():
     jsonschema.Draft202012Validator.check_schema(schema)
     for path, sub, required in _properties(schema):
         assert sub.get("description"), f"{path} has no description"
-        if not required and path[-1] not in ("min", "max", "box"):
+        # box corners, and a body's shape (exactly one of box / wigley / file, checked in checks.py)
+        if not required and path[-1] not in ("min", "max", "box", "wigley", "file"):
             assert "default" in sub, f"optional key {path} has no default"
 
 

@@ -44,29 +44,7 @@ def plate_elements(half_width, a, z=0.0, normal_sign=1.0, offset=(0.0, 0.0)):
     return SurfaceElements(c, np.full(c.shape[0], a * a), nrm, np.zeros(c.shape[0], dtype=int), ["plate"], [False])
 
 
-def box_faces(lo, hi, a):
-    """Centroids, areas and outward normals of square-ish elements (side <= a) on the faces of a box."""
-    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
-    cs, ars, ns = [], [], []
-    for ax in range(3):
-        u, w = [b for b in range(3) if b != ax]
-        nu = max(1, int(np.ceil((hi[u] - lo[u]) / a - 1e-9)))
-        nw = max(1, int(np.ceil((hi[w] - lo[w]) / a - 1e-9)))
-        du, dw = (hi[u] - lo[u]) / nu, (hi[w] - lo[w]) / nw
-        gu, gw = np.meshgrid(lo[u] + du * (0.5 + np.arange(nu)), lo[w] + dw * (0.5 + np.arange(nw)), indexing="ij")
-        for pos, sgn in ((lo[ax], -1.0), (hi[ax], 1.0)):
-            c = np.zeros((gu.size, 3))
-            c[:, ax], c[:, u], c[:, w] = pos, gu.ravel(), gw.ravel()
-            nrm = np.zeros((gu.size, 3))
-            nrm[:, ax] = sgn
-            cs.append(c)
-            ns.append(nrm)
-            ars.append(np.full(gu.size, du * dw))
-    return np.concatenate(cs), np.concatenate(ars), np.concatenate(ns)
-
-
 def box_elements(lo, hi, a, name="box"):
     from solver.boundaries import SurfaceElements
 
-    c, ar, nrm = box_faces(lo, hi, a)
-    return SurfaceElements(c, ar, nrm, np.zeros(c.shape[0], dtype=int), [name], [True])
+    return SurfaceElements.box(lo, hi, a, name)

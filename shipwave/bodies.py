@@ -1,0 +1,68 @@
+"""Bodies of a scene file as solver surface elements, and the initial fill around them.
+
+A box becomes a structured tiling of near-square elements
+(:meth:`solver.boundaries.SurfaceElements.box`: the square patches of the
+solid-angle formula then tile each face exactly); a Wigley hull is made by the
+hull stage (:func:`shipwave.hull.make_body`); a file is a ``shipwave-hull``
+HDF5 file written by ``shipwave hull``.  Element size defaults to 0.5 h
+(method_notes §4.3: gamma error < 6.4e-4 there).
+"""
+import numpy as np
+
+from solver.boundaries import SurfaceElements
+from solver.particles import FluidParticles
+
+
+def body_elements(cfg):
+    """SurfaceElements of every body of a scene configuration, or None if it has none."""
+    if not cfg.bodies:
+        return None
+    h = cfg.numerics.h
+    bodies = []
+    for j, b in enumerate(cfg.bodies):
+        size = b.element_size if b.element_size is not None else 0.5 * h
+        if b.kind == "box":
+            el = SurfaceElements.box(b.param("min"), b.param("max"), size, b.name)
+            bodies.append({"name": b.name, "centroid": el.centroid, "area": el.area, "normal": el.normal,
+                           "closed": True})
+            continue
+        hull = _hull(cfg, j, b, size)
+        bodies.append({"name": b.name, "centroid": hull.centroid, "area": hull.area, "normal": hull.normal,
+                       "closed": bool(hull.attrs.get("closed", True))})
+    return SurfaceElements.from_bodies(bodies)
+
+
+def _hull(cfg, j, b, size):
+    from .config import SceneError
+    from .hull import HullError
+
+    try:
+        if b.kind == "file":
+            from .hull import read_elements
+
+            return read_elements(b.param("path"))
+        from .hull import make_body
+
+        pos = b.param("position", (0.0, 0.0, 0.0))
+        return make_body("wigley", element_size=size, L=b.param("length", 1.0), B=b.param("beam", 0.186),
+                         T=b.param("draft", 0.063), freeboard=b.param("freeboard"), translate=tuple(pos),
+                         waterline=float(pos[2]))
+    except HullError as exc:
+        raise SceneError(str(cfg.source), str(exc), "fix the body definition or the hull file",
+                         key=f"bodies[{j}].{b.kind}") from None
+
+
+def remove_inside(fluid: FluidParticles, elements, dx: float) -> FluidParticles:
+    """The fluid particles outside every closed body and at least dx/2 from every element.
+
+    Inside test: generalised winding number > 0.5 (method_notes §4.5).  The
+    dx/2 gap is the lattice's own half spacing; a relative 1e-6 tolerance keeps
+    a lattice plane that lies exactly dx/2 from a face (round-off must not decide).
+    """
+    if elements is None:
+        return fluid
+    inside = elements.winding_number(fluid.x) > 0.5
+    near = elements.distance_below(fluid.x, 0.5 * dx * (1.0 - 1e-6))
+    keep = ~(inside | near)
+    return FluidParticles(fluid.x[keep], fluid.v[keep], fluid.rho[keep], fluid.m[keep],
+                          np.arange(int(keep.sum()), dtype=np.int64))

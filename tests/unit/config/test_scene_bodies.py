@@ -1,0 +1,52 @@
+"""Scene files with bodies and probes: parsing, and one clear message for each bad input."""
+import pytest
+
+from shipwave.config import SceneError, load_scene
+from scene_testutil import base_scene, write_scene
+
+
+def _with_body(body, **extra):
+    d = base_scene()
+    d["bodies"] = [body]
+    d.update(extra)
+    return d
+
+
+def test_box_body_and_probes_parse_and_round_trip(tmp_path):
+    d = _with_body({"name": "cube", "box": {"min": [0.05, 0.02, 0.02], "max": [0.1, 0.07, 0.07]}},
+                   probes=[{"name": "P1", "quantity": "pressure", "position": [0.05, 0.05, 0.03]}])
+    cfg = load_scene(write_scene(tmp_path, d))
+    assert cfg.bodies[0].kind == "box" and cfg.bodies[0].param("min") == (0.05, 0.02, 0.02)
+    assert cfg.bodies[0].element_size is None and cfg.numerics.body_pressure_form == "difference"
+    assert cfg.probes[0].quantity == "pressure"
+    again = load_scene(write_scene(tmp_path, cfg.to_dict(provenance=False), "again.yaml"))
+    assert again.bodies == cfg.bodies and again.probes == cfg.probes
+
+
+def test_file_body_path_is_relative_to_the_scene(tmp_path):
+    (tmp_path / "hulls").mkdir()
+    cfg = load_scene(write_scene(tmp_path, _with_body({"name": "hull", "file": "hulls/w.h5"})))
+    assert cfg.bodies[0].param("path") == str((tmp_path / "hulls" / "w.h5").resolve())
+
+
+@pytest.mark.parametrize("body, key, words", [
+    ({"name": "b", "box": {"min": [0, 0, 0], "max": [0.1, 0.1, 0.1]}, "file": "x.h5"}, "bodies[0]", "exactly one"),
+    ({"name": "b"}, "bodies[0]", "exactly one"),
+    ({"name": "b", "box": {"min": [0, 0, 0], "max": [0.1, 0.1, 0.1]}, "element_size": 0.05},
+     "bodies[0].element_size", "0.5 h"),
+    ({"name": "b c", "box": {"min": [0, 0, 0], "max": [0.1, 0.1, 0.1]}}, "bodies[0].name", "letters"),
+])
+def test_bad_bodies_name_the_key(tmp_path, body, key, words):
+    with pytest.raises(SceneError) as err:
+        load_scene(write_scene(tmp_path, _with_body(body)))
+    msg = str(err.value)
+    assert key in msg and words in msg and "scene.yaml" in msg
+
+
+def test_missing_hull_file_is_a_scene_error_naming_the_body(tmp_path):
+    from shipwave.scenes import build_scene
+
+    cfg = load_scene(write_scene(tmp_path, _with_body({"name": "hull", "file": "nothere.h5"})))
+    with pytest.raises(SceneError) as err:
+        build_scene(cfg)
+    assert "bodies[0].file" in str(err.value) and "nothere.h5" in str(err.value)
