@@ -14,10 +14,19 @@ from snakemake.utils import min_version, validate
 min_version("9.0")
 
 
-configfile: Path(workflow.basedir) / "config" / "config.yaml"  # --configfile F replaces it
+# --configfile F replaces the default campaign (it is not merged into it: a test or site campaign
+# must not inherit the default cases).
+if not config:
+
+    configfile: Path(workflow.basedir) / "config" / "config.yaml"
 
 
-validate(config, "config/config.schema.yaml")
+from shipwave.campaign import config_problem
+
+_problem = config_problem(config, Path(workflow.basedir) / "config" / "config.schema.yaml", "campaign config")
+if _problem:
+    raise WorkflowError(_problem)
+validate(config, "config/config.schema.yaml")  # also fills in the schema defaults
 
 # The stage CLIs are those of the interpreter that runs Snakemake (its venv), also when the venv is
 # not activated; shell.prefix replaces Snakemake's default prefix, so the strict mode is repeated.

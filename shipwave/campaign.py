@@ -63,3 +63,21 @@ def cmd_campaign(args) -> int:
         print(f"shipwave campaign: Snakemake stopped with exit code {code}; the failing job's log is named above "
               f"(results/<case>/<scale>/logs/).", file=sys.stderr)
     return code
+
+
+def config_problem(config, schema_path, source="the campaign configuration"):
+    """One-paragraph description of the first schema violation of a campaign config (None if valid).
+
+    The Snakefile calls this before ``snakemake.utils.validate`` (which fills in the defaults), so a bad
+    key is reported as ``cases.X.scales.0: -1 is less than ...`` with the fix, not as a schema dump."""
+    import jsonschema
+    import yaml
+
+    schema = yaml.safe_load(Path(schema_path).read_text())
+    errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(config), key=lambda e: list(e.absolute_path))
+    if not errors:
+        return None
+    e = errors[0]
+    key = ".".join(str(p) for p in e.absolute_path) or "(top level)"
+    return (f"{source}: key {key}: {e.message}. Fix: correct that key; every key, its type and its default are "
+            f"described in {schema_path}" + (f" ({len(errors) - 1} further problem(s) after this one)." if len(errors) > 1 else "."))

@@ -1,0 +1,61 @@
+"""The workflow resolves (dry runs), is lint-clean, validates its config and works with the SLURM profile."""
+import shutil
+
+import pytest
+import yaml
+
+from pipeline_helpers import REPO, TINY, planned_jobs, snakemake, write_config
+
+pytestmark = pytest.mark.skipif(shutil.which("snakemake", path=str(__import__("pipeline_helpers").BIN)) is None,
+                                reason="snakemake not installed (pip install -e '.[pipeline]')")
+
+
+def test_default_campaign_dag_resolves(tmp_path):
+    res = snakemake(tmp_path, "-n", "-c2", "--configfile", str(REPO / "config" / "config.yaml"))
+    assert res.returncode == 0, res.stderr[-3000:]
+    jobs = planned_jobs(res.stdout)
+    rules = [r for r, _ in jobs]
+    cfg = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    n_runs = sum(len(c.get("scales", [1])) for c in cfg["cases"].values() if c.get("enabled", True))
+    assert rules.count("run") + rules.count("run_probes") == n_runs
+    assert rules.count("extract") == n_runs
+    assert {"compare", "tables", "report", "all"} <= set(rules)
+    assert not any("spheric_test2" in w for _, w in jobs)  # disabled: a "not run" row, no job
+
+
+def test_lint_is_clean():
+    res = snakemake(REPO, "--lint")
+    assert res.returncode == 0, (res.stdout + res.stderr)[-3000:]
+    assert "Congratulations" in res.stdout + res.stderr
+
+
+def test_solver_job_declares_threads_and_ranks(tmp_path):
+    cfg = yaml.safe_load(yaml.safe_dump(TINY))
+    cfg["cases"]["hydrostatic_tank"]["mpi_tasks"] = 3
+    cfg["cases"]["hydrostatic_tank"]["threads"] = 2
+    res = snakemake(tmp_path, "-n", "-c4", "-p", "results/hydrostatic_tank/4/run/run.json",
+                    config=write_config(tmp_path / "c.yaml", cfg))
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert "NUMBA_NUM_THREADS=2 mpiexec -n 3 shipwave run" in res.stdout
+    assert "--threads 2" in res.stdout and "tasks=3" in res.stdout and "mpi_slots=6" in res.stdout
+
+
+def test_bad_config_is_refused_with_the_key(tmp_path):
+    cfg = yaml.safe_load(yaml.safe_dump(TINY))
+    cfg["cases"]["hydrostatic_tank"]["scales"] = [-1]
+    res = snakemake(tmp_path, "-n", config=write_config(tmp_path / "c.yaml", cfg))
+    out = res.stdout + res.stderr
+    assert res.returncode != 0 and "key cases.hydrostatic_tank.scales.0" in out and "Fix:" in out
+    cfg = yaml.safe_load(yaml.safe_dump(TINY))
+    cfg["cases"]["hydrostatic_tank"]["scene"] = "config/cases/nope.yaml"
+    res = snakemake(tmp_path, "-n", config=write_config(tmp_path / "c.yaml", cfg))
+    out = res.stdout + res.stderr
+    assert res.returncode != 0
+    assert "cases.hydrostatic_tank.scene" in out and "enabled: false" in out
+
+
+def test_slurm_profile_dry_run(tmp_path):
+    res = snakemake(tmp_path, "--profile", str(REPO / "profiles" / "slurm"), "-n",
+                    config=write_config(tmp_path / "c.yaml", TINY))
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert "srun --cpus-per-task=4 -n 2 shipwave run" in res.stdout
