@@ -1,0 +1,21 @@
+"""Open boundaries for channel flows in the ship frame (method_notes §5; seed §III).
+
+An inflow buffer of lattice particles moving with the ramped stream, an
+outflow buffer with deletion, a damping zone before the outlet, and the
+bookkeeping of variable particle counts.  Only scenes that name an open
+channel use this package: :class:`OpenChannelScene` builds an
+:class:`OpenRightHandSide` (extra imposed rows) and runs under
+:class:`OpenChannelSimulation`; closed scenes carry none of it.
+"""
+from .buffers import InflowBuffer, OutflowBuffer, buffer_planes, hydrostatic_density
+from .channel import OpenBoundaries, OpenChannel, lattice_coordinates
+from .counts import GrowingArrays, IdAllocator, apply_count_changes
+from .damping import DampingZone
+from .rhs import OpenRightHandSide
+from .scene import OpenChannelScene
+from .simulation import BUFFER, OpenChannelSimulation
+from .stream import RampedStream
+
+__all__ = ["InflowBuffer", "OutflowBuffer", "buffer_planes", "hydrostatic_density", "OpenBoundaries", "OpenChannel",
+           "lattice_coordinates", "GrowingArrays", "IdAllocator", "apply_count_changes", "DampingZone",
+           "OpenRightHandSide", "OpenChannelScene", "BUFFER", "OpenChannelSimulation", "RampedStream"]

@@ -1,0 +1,157 @@
+"""The open-boundary state of one run: both buffers, the damping zone, the id allocator and the
+flux bookkeeping, and the imposed rows they give the right-hand side at any stage time."""
+from dataclasses import dataclass
+
+import numpy as np
+
+from .buffers import InflowBuffer, OutflowBuffer, buffer_planes
+from .counts import IdAllocator, apply_count_changes, take_rows
+from .damping import DampingZone
+from .stream import RampedStream
+
+
+@dataclass(frozen=True)
+class OpenChannel:
+    """Geometry and stream of an open channel along +x (SI units; the scene's description of it).
+
+    x_in, x_out : inlet and outlet planes [m] (the fluid lives in between).
+    z_bed, depth : bed level and inflow depth [m]; the still-water level is ``z_bed + depth``.
+    y_lo, y_hi : the channel's lateral extent [m] (the inflow lattice fills it).
+    stream : the imposed stream U(t).
+    outflow_length : outflow buffer length [m]; None = the support radius plus skin plus dx.
+    damping : the damping zone or None.
+    """
+
+    x_in: float
+    x_out: float
+    z_bed: float
+    depth: float
+    y_lo: float
+    y_hi: float
+    stream: RampedStream
+    outflow_length: float = None
+    damping: DampingZone = None
+
+    def __post_init__(self):
+        if not self.x_out > self.x_in:
+            raise ValueError(f"outflow position {self.x_out} m must be downstream of the inflow position {self.x_in} m")
+        if not self.depth > 0.0:
+            raise ValueError(f"inflow depth must be > 0 m (got {self.depth})")
+
+    @property
+    def z_surface(self) -> float:
+        return self.z_bed + self.depth
+
+
+def lattice_coordinates(lo, hi, dx):
+    """Lattice coordinates lo + dx (k + 1/2) inside [lo, hi] (as :func:`solver.particles.lattice_block`)."""
+    n = int(np.floor((hi - lo) / dx + 1e-9))
+    return lo + dx * (0.5 + np.arange(n))
+
+
+class OpenBoundaries:
+    """Mutable open-boundary state of a run.
+
+    ``time`` is the stage time the imposed rows are evaluated at (set by the integrator);
+    ``update(fluid)`` applies all particle-count changes at a rebuild and returns the new fluid.
+    """
+
+    COUNTERS = ("created", "deleted", "entered", "left", "backflow")
+
+    def __init__(self, channel: OpenChannel, dx, radius, skin, rho0, c0, g_abs, first_id, id_stride=1):
+        self.channel = channel
+        self.stream = channel.stream
+        self.dx = float(dx)
+        self.rho0, self.c0, self.g_abs = float(rho0), float(c0), float(g_abs)
+        self.ids = IdAllocator(first_id, id_stride)
+        ch = channel
+        self.n_planes = buffer_planes(radius, skin, dx)
+        self.length = self.n_planes * self.dx  # inflow buffer length L_b [m]
+        y = lattice_coordinates(ch.y_lo, ch.y_hi, dx)
+        z = lattice_coordinates(ch.z_bed, ch.z_surface, dx)
+        if y.size == 0 or z.size == 0:
+            raise ValueError(f"the inlet section (width {ch.y_hi - ch.y_lo:g} m, depth {ch.depth:g} m) holds no "
+                             f"lattice point at dx = {dx:g} m")
+        self.inflow = InflowBuffer(ch.x_in, self.n_planes, dx, y, z, ch.z_surface, rho0, c0, g_abs, self.ids)
+        out_len = ch.outflow_length if ch.outflow_length is not None else radius + skin + dx
+        self.outflow = OutflowBuffer(ch.x_out, out_len, ch.z_surface, rho0, c0, g_abs)
+        self.damping = ch.damping
+        self.time = 0.0
+        self.totals = {k: 0 for k in self.COUNTERS}
+        self.mass_in = 0.0  # kg entered the fluid through the inlet (buffer -> fluid)
+        self.mass_out = 0.0  # kg left the fluid through the outlet (fluid -> outflow buffer) or back upstream
+        self.last_update = {k: 0 for k in self.COUNTERS}
+
+    # ------------------------------------------------------------------ kinematics
+    def displacement(self, t=None) -> float:
+        return self.stream.displacement(self.time if t is None else t)
+
+    def velocity(self, t=None) -> float:
+        return self.stream.velocity(self.time if t is None else t)
+
+    @property
+    def n_imposed(self) -> int:
+        return self.inflow.n + self.outflow.n
+
+    def start_fluid(self, fluid):
+        """Initial fluid outside [x_in - L_b, x_out) is moved into the buffers' bookkeeping: particles
+        downstream of the outlet become outflow particles, those upstream of the inflow buffer are
+        dropped (the inflow buffer already fills its slab)."""
+        return self.update(fluid, count=False)
+
+    # ------------------------------------------------------------------ count changes
+    def update(self, fluid, count=True):
+        """All particle-count changes at a rebuild (between steps) at ``self.time``; returns the new fluid.
+
+        Order: fluid past the outlet -> outflow buffer; fluid upstream of the inflow buffer
+        (backflow) -> deleted; inflow particles past the inlet -> fluid; new inflow planes;
+        expired outflow particles deleted."""
+        S = self.displacement()
+        U = self.velocity()
+        ch = self.channel
+        x = fluid.x[:, 0]
+        out = x >= ch.x_out
+        back = x < ch.x_in - self.length
+        if out.any():
+            self.outflow.admit(fluid.x[out], fluid.m[out], fluid.id[out], S)
+        entered = self.inflow.take_crossed(S, U)
+        created = self.inflow.create(S, self.ids)
+        deleted, _ = self.outflow.delete_expired(S)
+        new = apply_count_changes(fluid, out | back, entered)
+        step = {"created": created, "deleted": deleted + int(back.sum()), "entered": entered.n,
+                "left": int(out.sum()), "backflow": int(back.sum())}
+        if count:
+            for k, v in step.items():
+                self.totals[k] += v
+            self.mass_in += float(entered.m.sum())
+            self.mass_out += float(fluid.m[out].sum() + fluid.m[back].sum())
+        self.last_update = step
+        return new
+
+    # ------------------------------------------------------------------ imposed rows
+    def imposed_state(self, t=None):
+        """Positions, velocities, densities, masses of the imposed rows (inflow then outflow) at time t."""
+        S = self.displacement(t)
+        U = self.velocity(t)
+        xi = np.concatenate((self.inflow.xi, self.outflow.xi))
+        x = xi.copy()
+        x[:, 0] += S
+        v = np.zeros_like(x)
+        v[:, 0] = U
+        return x, v, np.concatenate((self.inflow.rho, self.outflow.rho)), np.concatenate((self.inflow.m, self.outflow.m))
+
+    def imposed_gradient(self, gravity) -> np.ndarray:
+        """Renormalised density gradient of the hydrostatic buffer field, rho0 g / c0^2 [kg/m^4]."""
+        return self.rho0 * np.asarray(gravity, float) / self.c0**2
+
+    def damp(self, fluid, dt) -> int:
+        """The damping zone's relaxation for one step (after it), towards U at ``self.time``."""
+        if self.damping is None:
+            return 0
+        return self.damping.apply(fluid, dt, self.velocity())
+
+    def all_ids(self) -> np.ndarray:
+        return np.concatenate((self.inflow.id, self.outflow.id))
+
+
+__all__ = ["OpenChannel", "OpenBoundaries", "DampingZone", "RampedStream", "take_rows"]

@@ -1,0 +1,71 @@
+r"""Damping (absorbing) zone before the outlet (method_notes §5.3).
+
+Over :math:`x\in[x_d,x_{out}]` the *perturbation* of the uniform stream is
+relaxed once per step:
+
+.. math::
+    \mathbf u\leftarrow U_\infty\hat{\mathbf x}+(\mathbf u-U_\infty\hat{\mathbf x})\,(1-\Delta t\,\sigma(x))_+,
+    \qquad \sigma=\sigma_{\max}\xi^2,\quad \xi=\frac{x-x_d}{x_{out}-x_d}\in[0,1],
+
+and, optionally, the density towards the hydrostatic still-water value
+:math:`\rho_h(z)` with the same factor.  This is the DualSPHysics damping law
+(:math:`\mathbf u\leftarrow\mathbf u(1-\Delta t R_{\max}\xi^2)`) applied to the
+perturbation.  Defaults (scene translation): length one transverse wavelength
+:math:`\lambda_T=2\pi U_\infty^2/g`, :math:`\sigma_{\max}=3g/U_\infty` [1/s].
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._jit import JIT_PARALLEL, njit, prange
+
+
+@njit(**JIT_PARALLEL)
+def _damp(x, v, rho, x_d, inv_len, x_end, sigma_dt, U, relax_rho, z_s, rho0, k_rho):
+    """Relax (u - U x, rho - rho_h) by (1 - sigma dt)_+ for x_d <= x <= x_end; returns the count."""
+    n = 0
+    for i in prange(x.shape[0]):
+        xi = x[i, 0]
+        if xi >= x_d and xi <= x_end:
+            q = (xi - x_d) * inv_len
+            f = 1.0 - sigma_dt * q * q
+            if f < 0.0:
+                f = 0.0
+            v[i, 0] = U + (v[i, 0] - U) * f
+            v[i, 1] *= f
+            v[i, 2] *= f
+            if relax_rho:
+                rh = rho0 + k_rho * (z_s - x[i, 2])
+                rho[i] = rh + (rho[i] - rh) * f
+            n += 1
+    return n
+
+
+@dataclass(frozen=True)
+class DampingZone:
+    """Damping over ``[x_start, x_end]`` [m] with peak rate ``sigma_max`` [1/s].
+
+    ``relax_density`` also relaxes rho towards the hydrostatic value below the still-water level
+    ``z_surface`` [m] (needs ``rho0`` [kg/m^3], ``c0`` [m/s], ``g_abs`` [m/s^2])."""
+
+    x_start: float
+    x_end: float
+    sigma_max: float
+    relax_density: bool = True
+    z_surface: float = 0.0
+    rho0: float = 1000.0
+    c0: float = 1.0
+    g_abs: float = 9.81
+
+    def __post_init__(self):
+        if not self.x_end > self.x_start:
+            raise ValueError(f"damping zone [{self.x_start}, {self.x_end}] m has no length")
+        if not self.sigma_max > 0.0:
+            raise ValueError(f"damping sigma_max must be > 0 1/s (got {self.sigma_max})")
+
+    def apply(self, fluid, dt: float, U: float) -> int:
+        """Relax the fluid in the zone for one step ``dt`` [s] towards the stream ``U`` [m/s]; returns
+        the number of particles in the zone."""
+        return int(_damp(fluid.x, fluid.v, fluid.rho, self.x_start, 1.0 / (self.x_end - self.x_start), self.x_end,
+                         self.sigma_max * dt, U, self.relax_density, self.z_surface, self.rho0,
+                         self.rho0 * self.g_abs / self.c0**2))

@@ -1,0 +1,49 @@
+"""A Scene with an open channel: the same terms and walls plus the channel's buffers and damping."""
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..boundaries import BoundaryIntegralWalls
+from ..scene import Scene
+from .channel import OpenBoundaries, OpenChannel
+from .rhs import OpenRightHandSide
+
+
+@dataclass
+class OpenChannelScene(Scene):
+    """:class:`~solver.scene.Scene` plus ``channel`` (:class:`~.channel.OpenChannel`).
+
+    ``fluid`` is the initial fill between the inlet and the end of the outflow buffer;
+    :meth:`open_state` moves its particles past the outlet into the outflow buffer.
+    Run it with :class:`~.simulation.OpenChannelSimulation`."""
+
+    channel: OpenChannel = None
+
+    def open_state(self) -> OpenBoundaries:
+        """Fresh open-boundary state (buffers at t = 0) for a run of this scene."""
+        g_abs = float(np.sqrt(np.dot(self.gravity, self.gravity)))
+        first_id = int(self.fluid.id.max()) + 1 if self.fluid.n else 0
+        return OpenBoundaries(self.channel, self.dx, self.kernel.support * self.h, self.skin, self.eos.rho0,
+                              self.eos.c0, g_abs, first_id)
+
+    def build_rhs(self, open_state=None) -> OpenRightHandSide:
+        open_state = self.open_state() if open_state is None else open_state
+        bodies = None
+        if self.bodies is not None:
+            bodies = BoundaryIntegralWalls(self.bodies, self.kernel, self.h, self.gravity, mirror_walls=self.walls,
+                                           reach=self.kernel.support * self.h + self.skin,
+                                           pressure_form=self.body_pressure_form)
+        return OpenRightHandSide(self.kernel, self.h, self.pair_terms, self.body_terms, self.eos, self.constants,
+                                 open_state, walls=self.walls, skin=self.skin, dx=self.dx, bodies=bodies)
+
+    def summary(self) -> dict:
+        out = super().summary()
+        ch = self.channel
+        d = ch.damping
+        out["open_channel"] = {
+            "inflow_x": ch.x_in, "outflow_x": ch.x_out, "bed_z": ch.z_bed, "depth": ch.depth,
+            "U": ch.stream.U, "ramp_time": ch.stream.ramp_time,
+            "damping": None if d is None else {"x_start": d.x_start, "x_end": d.x_end, "sigma_max": d.sigma_max,
+                                               "relax_density": d.relax_density},
+        }
+        return out

@@ -1,0 +1,79 @@
+"""The imposed buffer rows give the fluid next to them the sums of a continued fluid.
+
+Reference: the plain RightHandSide over the whole lattice block (fluid and buffer
+slabs both integrated).  With the buffers in the hydrostatic state moving with
+the stream, the fluid rows of OpenRightHandSide must see the same sums.
+"""
+import numpy as np
+import pytest
+
+from open_testing import channel_scene
+from solver.open_boundaries import OpenChannelSimulation
+from solver.particles import concatenate, FluidParticles
+from solver.rhs import RightHandSide
+
+
+def _pair(diffusion, t):
+    scene = channel_scene(dx=0.01, depth_cells=12, length_cells=16, width_cells=3, froude=0.5, ramp_time=0.0,
+                          diffusion=diffusion, damping=False)
+    sim = OpenChannelSimulation(scene, t_end=1.0)
+    op = sim.open
+    op.time = t
+    S = op.displacement()
+    f = sim.fluid
+    f.x[:, 0] += S  # the fluid has moved with the stream like the buffers
+    xb, vb, rb, mb = op.imposed_state()
+    ref = concatenate([f, FluidParticles(xb, vb, rb, mb, op.all_ids())])
+    # the reference: the same terms and walls, every particle a fluid row
+    plain = RightHandSide(scene.kernel, scene.h, scene.pair_terms, scene.body_terms, scene.eos, scene.constants,
+                          walls=scene.walls, skin=scene.skin, dx=scene.dx)
+    plain.rebuild(ref.x, ref.v, ref.rho, ref.m)
+    d_ref, a_ref = np.zeros(ref.n), np.zeros((ref.n, 3))
+    plain(ref.x, ref.v, ref.rho, ref.m, d_ref, a_ref)
+    rhs = sim.rhs
+    rhs.rebuild(f.x, f.v, f.rho, f.m)
+    d, a = np.zeros(f.n), np.zeros((f.n, 3))
+    rhs(f.x, f.v, f.rho, f.m, d, a)
+    return scene, f, d, a, d_ref[:f.n], a_ref[:f.n], rhs
+
+
+@pytest.mark.parametrize("t", [0.0, 0.137])
+def test_buffer_rows_equal_fluid_rows_without_density_diffusion(t):
+    scene, f, d, a, d_ref, a_ref, rhs = _pair(False, t)
+    assert rhs.n_buffer > 0 and rhs.n_buffer_ghost > 0
+    np.testing.assert_allclose(a, a_ref, rtol=0, atol=1e-9 * 9.81)
+    np.testing.assert_allclose(d, d_ref, rtol=0, atol=1e-9)
+
+
+def test_buffer_rows_with_the_delta_term_below_the_surface_layer():
+    scene, f, d, a, d_ref, a_ref, rhs = _pair(True, 0.05)
+    R = scene.kernel.support * scene.h
+    # the imposed gradient is the exact hydrostatic one; a computed one differs only where the
+    # support is truncated by the free surface (2R: the neighbour's own support)
+    deep = f.x[:, 2] < 0.12 - 2 * R
+    assert deep.sum() > 50
+    np.testing.assert_allclose(a[deep], a_ref[deep], rtol=0, atol=1e-6 * 9.81)
+    # the density rates differ where a buffer neighbour's computed gradient (reference) departs
+    # from the exact one (imposed): next to the bed the ghosts' hydrostatic extrapolation uses
+    # rho_j, not rho0, a 1e-3 effect on the gradient; the bound is a relative density rate of
+    # 1e-4 per second (1e-4 of rho0 over one flow-through of this channel)
+    assert np.abs(d[deep] - d_ref[deep]).max() < 1e-4 * 1000.0
+    assert np.abs(d[deep]).max() <= 1.05 * np.abs(d_ref[deep]).max()
+    # and the hydrostatic state moving with the stream is in equilibrium near the inlet:
+    # |a| << g everywhere below the surface layer
+    assert np.abs(a[deep]).max() < 0.02 * 9.81
+
+
+def test_frame_acceleration_enters_through_the_gravity_slot():
+    scene = channel_scene(ramp_time=0.5, damping=False, diffusion=False)
+    sim = OpenChannelSimulation(scene, t_end=1.0)
+    f = sim.fluid
+    sim.open.time = 0.25
+    sim.rhs.rebuild(f.x, f.v, f.rho, f.m)
+    d, a = np.zeros(f.n), np.zeros((f.n, 3))
+    sim.rhs(f.x, f.v, f.rho, f.m, d, a)
+    a_frame = sim.open.stream.acceleration(0.25)
+    assert a_frame > 0.5
+    # a fluid at rest in a hydrostatic state: the only x force is the frame acceleration
+    inner = (f.x[:, 2] < 0.05) & (f.x[:, 0] > 0.06) & (f.x[:, 0] < 0.24)
+    np.testing.assert_allclose(a[inner, 0], a_frame, atol=0.02 * a_frame)
