@@ -16,6 +16,7 @@
 #   gauges[].quantity/unit  must equal the <quantity>_<unit> of the simulated column
 #   gauges[].position_m     [x, y, z] of the sensor (z of wave probes: 0, ignored for height)
 #   arrival_threshold       per quantity: the first time the series exceeds it is reported as arrival
+#   dry_value               per quantity: the value a simulated NaN stands for (a dry wave gauge: 0 m)
 name: spheric_test2
 reference:
   file: spheric_test2/test_case_2_exp_data.dat
@@ -24,6 +25,8 @@ reference:
   time_column: 0
   citation: "Kleefsman et al. 2005, J. Comput. Phys. 206:363-393; SPHERIC Test 2 data (Issa & Violeau 2006)"
 position_tolerance_m: 0.02
+# The in-run wave gauges write NaN when no water is found in their column (dry): that is a height of 0.
+dry_value: {height: 0.0}
 arrival_threshold: {height: 0.02, pressure: 1000.0}
 gauges:
   - {column: 1, label_in_file: "P1 (Pa)", quantity: pressure, unit: Pa, position_m: [0.8245, 0.471, 0.021]}

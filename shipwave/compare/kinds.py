@@ -66,7 +66,14 @@ def compare_series(sim_path, mapping, out_dir, case, run_json=None, targets=None
                               "nearest_gauge_distance_m": None if math.isinf(dist) else dist})
             continue
         g = mapping.gauges[gi]
-        m = series_metrics(ts, vs, te, ref[gi])
+        dry = (mapping.dry_value or {}).get(quantity)
+        if dry is not None:  # the in-run gauge reports NaN where it finds no water: that is a dry gauge
+            vs = np.where(np.isnan(vs), dry, vs)
+        try:
+            m = series_metrics(ts, vs, te, ref[gi])
+        except ValueError as exc:
+            unmatched.append({"probe": probe, "quantity": quantity, "unit": unit, "reason": str(exc)})
+            continue
         thr = mapping.arrival_threshold.get(quantity)
         if thr is not None:
             m["arrival_sim_s"], m["arrival_ref_s"] = arrival(ts, vs, thr), arrival(te, ref[gi], thr)

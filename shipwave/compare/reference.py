@@ -86,6 +86,7 @@ class Mapping:
     arrival_threshold: dict
     simulated_probes: dict
     citation: str = ""
+    dry_value: dict = None  # quantity -> value standing for a simulated NaN (no water at a wave gauge)
 
     def load(self):
         """(time, {gauge index: values}) of the reference file, after checking the labels."""
@@ -144,4 +145,5 @@ def load_mapping(path) -> Mapping:
     return Mapping(path, str(doc.get("name", path.stem)), (path.parent / _need(ref, "file", "reference.", path, str)),
                    fmt, int(ref.get("header_lines", 1)), int(ref.get("time_column", 0)), gauges,
                    float(doc.get("position_tolerance_m", 0.01)), dict(doc.get("arrival_threshold") or {}),
-                   {str(k): tuple(float(c) for c in v) for k, v in sim.items()}, str(ref.get("citation", "")))
+                   {str(k): tuple(float(c) for c in v) for k, v in sim.items()}, str(ref.get("citation", "")),
+                   {str(k): float(v) for k, v in (doc.get("dry_value") or {}).items()})

@@ -59,3 +59,14 @@ def test_slurm_profile_dry_run(tmp_path):
                     config=write_config(tmp_path / "c.yaml", TINY))
     assert res.returncode == 0, res.stderr[-3000:]
     assert "srun --cpus-per-task=4 -n 2 shipwave run" in res.stdout
+
+
+def test_spheric_case_wires_in_run_probes_to_the_series_comparison(tmp_path):
+    cfg = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    cfg["cases"] = {"spheric_test2": {**cfg["cases"]["spheric_test2"], "enabled": True}}
+    res = snakemake(tmp_path, "-n", "-p", config=write_config(tmp_path / "c.yaml", cfg))
+    assert res.returncode == 0, res.stderr[-3000:]
+    rules = {r for r, _ in planned_jobs(res.stdout)}
+    assert {"run_probes", "extract", "compare"} <= rules and "run" not in rules
+    assert "shipwave compare series --sim results/spheric_test2/3/run/probes.csv" in res.stdout
+    assert "--mapping " + str(REPO / "config" / "reference" / "spheric_test2.yaml") in res.stdout

@@ -82,6 +82,18 @@ def test_series_matched_by_position_not_label(tmp_path):
     assert (tmp_path / "c" / "series_height.png").stat().st_size > 10_000
 
 
+def test_dry_gauge_nan_is_zero_height(tmp_path):
+    """In-run gauges write NaN when their column is dry; the mapping's dry_value makes that 0 m."""
+    sim = tmp_path / "probes.csv"
+    t, _ = _probes_csv(sim, [("H3_height_m", 9, 0.0)])
+    data = np.loadtxt(sim, delimiter=",", skiprows=1)
+    data[data[:, 1] < 1e-3, 1] = np.nan   # dry before the front arrives
+    np.savetxt(sim, data, delimiter=",", header="# units: s,m\ntime_s,H3_height_m", comments="")
+    assert main(["compare", "series", "--sim", str(sim), "--mapping", str(MAPPING), "--out", str(tmp_path / "c")]) == 0
+    pair = json.loads((tmp_path / "c" / "metrics.json").read_text())["pairs"][0]
+    assert pair["rms"] < 1e-3 and pair["arrival_sim_s"] == pytest.approx(0.218, abs=5e-3)
+
+
 def test_wrong_label_in_mapping_stops_with_a_clear_error(tmp_path, capsys):
     bad = tmp_path / "m.yaml"
     text = MAPPING.read_text().replace('label_in_file: "H1 (m)"', 'label_in_file: "H3 (m)"')
