@@ -70,3 +70,13 @@ def test_spheric_case_wires_in_run_probes_to_the_series_comparison(tmp_path):
     assert {"run_probes", "extract", "compare"} <= rules and "run" not in rules
     assert "shipwave compare series --sim results/spheric_test2/3/run/probes.csv" in res.stdout
     assert "--mapping " + str(REPO / "config" / "reference" / "spheric_test2.yaml") in res.stdout
+
+
+def test_shipwave_campaign_command_dry_run(tmp_path, capsys):
+    from shipwave.cli import main
+
+    cfg = write_config(tmp_path / "c.yaml", TINY)
+    assert main(["campaign", "--directory", str(tmp_path), "--configfile", str(cfg), "--", "-n"]) == 0
+    out = capsys.readouterr().out
+    assert "--snakefile" in out and str(cfg) in out
+    assert not (tmp_path / "results").exists()  # a dry run writes nothing
