@@ -81,7 +81,19 @@ def run_scene(cfg, out, quiet=False):
         from solver.parallel.launch import simulation_factory
 
         Simulation = simulation_factory()  # noqa: N806
-    scene = build_scene(cfg)
+    from .config import SceneError
+
+    try:
+        scene = build_scene(cfg)
+    except SceneError as exc:  # problems only the translation can see (bodies, open boundaries)
+        print(f"shipwave: {exc}", file=sys.stderr)
+        raise SystemExit(2)
+    if getattr(scene, "channel", None) is not None:  # open_boundaries: the open-channel time loop
+        if mpi_world_size() > 1:
+            print(f"shipwave: {cfg.source}: open_boundaries scenes do not run under mpiexec yet. Fix: run this "
+                  "scene without mpiexec (one process, threads with --threads).", file=sys.stderr)
+            raise SystemExit(2)
+        from solver.open_boundaries import OpenChannelSimulation as Simulation  # noqa: N806
     sim = Simulation(
         scene,
         t_end=cfg.run.t_end,

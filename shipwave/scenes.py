@@ -53,7 +53,7 @@ def build_scene(cfg) -> Scene:
     if cfg.walls:
         walls = MirrorWalls([WallPlane.of(w.axis, w.side, w.position) for w in cfg.walls], phys.gravity)
     pair, body = terms_for(cfg)
-    return Scene(
+    scene = Scene(
         name=cfg.name,
         fluid=fluid,
         kernel=kernel,
@@ -73,3 +73,8 @@ def build_scene(cfg) -> Scene:
         density_bound=num.density_bound,
         description=cfg.to_dict(),
     )
+    if cfg.open_boundaries is not None:  # open channel: buffers and damping (solver.open_boundaries)
+        from .open_channel import open_channel_scene
+
+        return open_channel_scene(cfg, scene)
+    return scene

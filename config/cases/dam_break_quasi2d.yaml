@@ -34,6 +34,12 @@ fluid:                             # required, >= 1 block, filled on a cubic lat
 #     element_size: null           #   m, <= 0.5 h; default null -> 0.5 h
 # probes: []                       # optional, default []: sampled every diagnostics_interval -> probes.csv
 #   - {name: H1, quantity: height, position: [0.3, 0.01, 0.0]}   # quantity: height (m) | pressure (Pa)
+# open_boundaries: null             # optional, default null (closed scene): an open channel along +x
+#   inflow: {position: 0.0, velocity: 0.5, depth: 0.1, ramp_time: null}  # x_in m, U m/s, depth m above
+#                                  #   the bed (domain z min); ramp_time s, null -> (x_out - x_in)/(2U)
+#   outflow: {position: 1.0, length: null}   # x_out m; buffer length m, null -> 3h + skin + dx
+#   damping: {length: null, sigma_max: null, relax_density: true}  # m (0 = none; null -> 2 pi U^2/g),
+#                                  #   1/s (null -> 3 g/U); see config/cases/open_channel.yaml
 
 physics:                           # optional section
   rho0: 1000.0                     # reference density, kg/m^3, > 0; default 1000

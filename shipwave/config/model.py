@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 __all__ = ["Vec3", "AXES", "Domain", "Wall", "FluidBlock", "Physics", "Numerics",
-           "RunSettings", "SceneConfig"]
+           "RunSettings", "SceneConfig", "OpenBoundariesConfig"]
 
 Vec3 = tuple[float, float, float]
 AXES = ("x", "y", "z")
@@ -148,6 +148,27 @@ class RunSettings:
 
 
 @dataclass(frozen=True)
+class OpenBoundariesConfig:
+    """The open channel of ``open_boundaries:`` (SI units; None = the documented default)."""
+    inflow_position: float    # m
+    velocity: float           # m/s
+    depth: float              # m
+    ramp_time: Any            # s or None (half a flow-through)
+    outflow_position: float   # m
+    outflow_length: Any       # m or None (3h + skin + dx)
+    damping_length: Any       # m or None (2 pi U^2 / g); 0 = no damping zone
+    sigma_max: Any            # 1/s or None (3 g / U)
+    relax_density: bool
+
+    def to_dict(self) -> dict:
+        return {"inflow": {"position": self.inflow_position, "velocity": self.velocity, "depth": self.depth,
+                           "ramp_time": self.ramp_time},
+                "outflow": {"position": self.outflow_position, "length": self.outflow_length},
+                "damping": {"length": self.damping_length, "sigma_max": self.sigma_max,
+                            "relax_density": self.relax_density}}
+
+
+@dataclass(frozen=True)
 class SceneConfig:
     name: str
     description: str
@@ -160,6 +181,7 @@ class SceneConfig:
     source: Path                 # the scene file, as given to load_scene
     bodies: tuple = ()           # Body, ...
     probes: tuple = ()           # Probe, ...
+    open_boundaries: Any = None  # OpenBoundariesConfig or None (closed scene)
     scale: float = 1.0           # dx multiplier that was applied
     overrides: tuple[tuple[str, Any], ...] = field(default=(), compare=False, hash=False)
 
@@ -184,6 +206,8 @@ class SceneConfig:
             "numerics": self.numerics.to_dict(),
             "run": self.run.to_dict(),
         }
+        if self.open_boundaries is not None:
+            out["open_boundaries"] = self.open_boundaries.to_dict()
         if provenance:
             out["provenance"] = {
                 "source": str(self.source),

@@ -176,6 +176,85 @@ properties:
         name: {type: string, pattern: "^[A-Za-z0-9_]+$", description: "Probe name (column prefix). Required.", x-fix: "use only letters, digits and '_'"}
         quantity: {enum: [height, pressure], description: "height (m) or pressure (Pa). Required.", x-fix: "use height or pressure"}
         position: {$ref: "#/$defs/vec3", description: "Probe point, m (for height only x and y matter). Required."}
+  open_boundaries:
+    type: [object, "null"]
+    default: null
+    additionalProperties: false
+    required: [inflow, outflow]
+    description: >-
+      Open channel along +x in the body frame (method_notes §5): an inflow
+      buffer of lattice particles upstream of inflow.position moving with the
+      ramped stream U(t) (hydrostatic pressure and density below the bed +
+      depth level), an outflow buffer downstream of outflow.position with
+      deletion at its end, and a damping zone before the outlet.  The fluid
+      blocks give the initial fill between the two planes (the outflow buffer
+      is filled automatically); no walls on the x faces.  Optional; absent =
+      a closed scene with no open-boundary code at all.  Default null (closed).
+    x-fix: "give {inflow: {position: X_IN, velocity: U, depth: H}, outflow: {position: X_OUT}}"
+    properties:
+      inflow:
+        type: object
+        additionalProperties: false
+        required: [position, velocity, depth]
+        description: "The inlet plane and the imposed stream. Required."
+        x-fix: "give {position: X_IN, velocity: U, depth: H, ramp_time: T}"
+        properties:
+          position: {type: number, description: "x of the inlet plane, m. Required.", x-fix: "give the inlet's x in metres", examples: [0.0]}
+          velocity: {type: number, exclusiveMinimum: 0, description: "Stream speed U along +x, m/s, > 0. Required.", x-fix: "give the stream speed in m/s", examples: [0.5]}
+          depth: {type: number, exclusiveMinimum: 0, description: "Inflow depth above the bed (the domain's z min), m, > 0; the still-water level is bed + depth. Required.", x-fix: "give the inflow depth in metres", examples: [0.1]}
+          ramp_time:
+            type: [number, "null"]
+            minimum: 0
+            default: null
+            description: >-
+              Start-up ramp U(t) = U sin^2(pi t / 2T) for t < T, s, >= 0; the
+              frame acceleration dU/dt is applied to the fluid during the ramp
+              (method_notes §5.6).  0 = impulsive: the fluid starts at U.
+              Default null: half a flow-through, (outflow.position - inflow.position) / (2 U).
+            x-fix: "give a ramp duration in seconds (0 for a fluid starting at U), or null"
+            examples: [0.5]
+      outflow:
+        type: object
+        additionalProperties: false
+        required: [position]
+        description: "The outlet plane. Required."
+        x-fix: "give {position: X_OUT}"
+        properties:
+          position: {type: number, description: "x of the outlet plane, m, > inflow.position. Required.", x-fix: "give the outlet's x in metres, downstream of the inlet", examples: [1.0]}
+          length:
+            type: [number, "null"]
+            exclusiveMinimum: 0
+            default: null
+            description: "Outflow buffer length, m; particles past outflow.position + length are deleted. Default null: 3h + skin + dx (the kernel support and one spacing)."
+            x-fix: "give a length in metres of at least the kernel support 3h, or null"
+      damping:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >-
+          Damping zone [outflow.position - length, outflow.position] relaxing
+          (u - U) and (rho - rho_hydrostatic) by (1 - dt sigma_max xi^2)
+          each step (method_notes §5.3).  Optional; default {} = every key's
+          default.
+        x-fix: "give {length: L, sigma_max: S, relax_density: true}"
+        properties:
+          length:
+            type: [number, "null"]
+            minimum: 0
+            default: null
+            description: "Zone length, m, >= 0; 0 = no damping zone. Default null: one transverse wavelength 2 pi U^2 / g (capped at the channel length)."
+            x-fix: "give a length in metres (0 for none), or null for 2 pi U^2/g"
+          sigma_max:
+            type: [number, "null"]
+            exclusiveMinimum: 0
+            default: null
+            description: "Peak relaxation rate at the outlet, 1/s, > 0. Default null: 3 g / U (a few times the wave frequency)."
+            x-fix: "give a rate in 1/s, or null for 3 g/U"
+          relax_density:
+            type: boolean
+            default: true
+            description: "Also relax the density towards the hydrostatic still-water value. Default true."
+            x-fix: "use true or false"
   physics:
     type: object
     additionalProperties: false

@@ -19,8 +19,8 @@ import yaml
 
 from .checks import derive_c0, scene_warnings, semantic_problems
 from .errors import Problem, SceneError, a_type_name, join_path, show
-from .model import (AXES, Body, Domain, FluidBlock, Probe, Numerics, Physics, RunSettings, SceneConfig,
-                    Wall)
+from .model import (AXES, Body, Domain, FluidBlock, Probe, Numerics, OpenBoundariesConfig, Physics,
+                    RunSettings, SceneConfig, Wall)
 from .schema import fill_defaults, schema_problems
 from .yaml_io import _SceneLoader, read_scene_yaml
 
@@ -205,6 +205,13 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
     fluid = tuple(FluidBlock(_v3(b["box"]["min"]), _v3(b["box"]["max"])) for b in d["fluid"])
     bodies = tuple(_body(b, source) for b in d.get("bodies", []))
     probes = tuple(Probe(p["name"], p["quantity"], _v3(p["position"])) for p in d.get("probes", []))
+    ob = d.get("open_boundaries")
+    open_boundaries = None if ob is None else OpenBoundariesConfig(
+        inflow_position=float(ob["inflow"]["position"]), velocity=float(ob["inflow"]["velocity"]),
+        depth=float(ob["inflow"]["depth"]), ramp_time=ob["inflow"]["ramp_time"],
+        outflow_position=float(ob["outflow"]["position"]), outflow_length=ob["outflow"]["length"],
+        damping_length=ob["damping"]["length"], sigma_max=ob["damping"]["sigma_max"],
+        relax_density=bool(ob["damping"]["relax_density"]))
     ph = d["physics"]
     c0_derived = ph["c0"] is None
     physics = Physics(rho0=float(ph["rho0"]), gravity=_v3(ph["gravity"]),
@@ -222,7 +229,8 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
         progress_interval_s=float(run["progress_interval_s"]))
     return SceneConfig(name=d["name"], description=d["description"], domain=dom, walls=walls,
                        fluid=fluid, physics=physics, numerics=numerics, run=settings,
-                       source=source, scale=scale, overrides=applied, bodies=bodies, probes=probes)
+                       source=source, scale=scale, overrides=applied, bodies=bodies, probes=probes,
+                       open_boundaries=open_boundaries)
 
 
 def _body(b: dict, source: Path) -> Body:
