@@ -13,6 +13,7 @@ global per-cell histogram and the particles redistributed (seed §II.B).
 Outputs are gathered on rank 0 and written there with the serial writers:
 the same files as a serial run, particles ordered by id.
 """
+import copy
 import math
 import time as wallclock
 
@@ -37,6 +38,31 @@ def decompose(scene, n_ranks: int, cell: float, halo_cells: int) -> SlabDecompos
     hi = scene.domain_hi[0] if np.isfinite(scene.domain_hi[0]) else x.max() + 4 * cell
     d = SlabDecomposition.covering(lo, hi, cell, n_ranks, min_cells=halo_cells + 1)
     return d.rebalanced(d.histogram(x))
+
+
+class RootView:
+    """What a callback sees on rank 0: the simulation with all particles (ordered by id) as ``fluid``
+    and, with bodies, the complete element pressures; wall pressures are already fresh."""
+
+    def __init__(self, sim, fluid, bodies):
+        self._sim = sim
+        self.fluid = fluid
+        self.rhs = _RhsView(sim.rhs, bodies)
+
+    def __getattr__(self, name):
+        return getattr(self._sim, name)
+
+
+class _RhsView:
+    def __init__(self, rhs, bodies):
+        self._rhs = rhs
+        self.bodies = bodies
+
+    def refresh_wall_pressure(self, *args) -> None:
+        pass  # done collectively before the view was made
+
+    def __getattr__(self, name):
+        return getattr(self._rhs, name)
 
 
 class DistributedSimulation(Simulation):
@@ -211,6 +237,37 @@ class DistributedSimulation(Simulation):
             "pressure": self.scene.eos.pressure(g.rho), "id": g.id,
             "kind": np.full(g.n, FLUID, dtype=np.int8),
         }
+
+    # ------------------------------------------------------------------ callbacks see the whole run
+    def _run_callbacks(self, eps, final=False) -> None:
+        """Callbacks (probes, validation hooks) run on rank 0 with a view of *all* particles.
+
+        Which callbacks are due depends only on the (global) time, so every rank takes part in the
+        gathers; only rank 0 calls them, with :class:`RootView` standing in for the simulation."""
+        due = [cb for cb in self.callbacks if self.time >= cb[2] - eps or final]
+        if not due:
+            return
+        view = self._root_view()
+        for cb in due:
+            if self.root:
+                cb[1](view)
+            cb[2] = self.time + cb[0]
+
+    def _root_view(self):
+        """Gathered particles (and, with bodies, every element's wall pressure from the rank owning it)
+        on rank 0; None elsewhere (collective)."""
+        bodies = None
+        b = getattr(self.rhs, "bodies", None)
+        if b is not None:
+            if self.rhs.table is None:
+                self._maybe_rebuild(allreduce_max(self.comm, max_norm(self.fluid.v)))
+            self.rhs.refresh_wall_pressure(self.fluid.x, self.fluid.v, self.fluid.rho, self.fluid.m)
+            mine = self.decomposition.owner_of(b.elements.centroid[:, 0]) == self.rank
+            both = allreduce_sum(self.comm, np.concatenate((np.where(mine, b.p_s, 0.0), np.where(mine, b.shepard, 0.0))))
+            bodies = copy.copy(b)
+            bodies.p_s, bodies.shepard = both[:b.p_s.size], both[b.p_s.size:]
+        fluid = self.gather()
+        return RootView(self, fluid, bodies) if self.root else None
 
     def _make_outputs(self):
         return RankOutputs(self, super()._make_outputs())
