@@ -144,7 +144,8 @@ def worker(a):
                 "bytes_per_step_per_rank": float(allv[:, 8].mean() / a.steps),
             })
     else:
-        res.update({"passes_s": rt["pass1"] + rt["pass2"], "table_s": rt["neighbours"] + tm["sort"]})
+        res.update({"passes_s": rt["pass1"] + rt["pass2"], "pass1_s": rt["pass1"], "pass2_s": rt["pass2"],
+                    "table_s": rt["neighbours"] + tm["sort"], "ghosts_and_eos_s": rt["ghosts_and_eos"]})
     if rank == 0:
         print("RESULT " + json.dumps(res), flush=True)
 
