@@ -27,6 +27,7 @@ outer R | mirror ghosts]``; the sender orders each message inner-first.
 """
 import numpy as np
 
+from .._jit import JIT_PARALLEL, njit, prange
 from .comm import LEFT, RIGHT
 
 STATE = 7  # x(3) v(3) rho per halo particle and stage
@@ -46,6 +47,43 @@ def select(x_owned: np.ndarray, receiver_lo: float, receiver_hi: float, side: in
     inner = np.nonzero(d < w_inner)[0]
     outer = np.nonzero((d >= w_inner) & (d < w_outer))[0]
     return np.concatenate((inner, outer)), len(inner)
+
+
+@njit(**JIT_PARALLEL)
+def _pack(idx, a, b, c, buf):
+    """Rows ``idx`` of the (n,3), (n,3), (n,) arrays a, b, c into ``buf`` (len(idx), 7)."""
+    for k in prange(idx.shape[0]):
+        i = idx[k]
+        for d in range(3):
+            buf[k, d] = a[i, d]
+            buf[k, 3 + d] = b[i, d]
+        buf[k, 6] = c[i]
+
+
+@njit(**JIT_PARALLEL)
+def _unpack(rows, buf, a, b, c):
+    for k in prange(rows.shape[0]):
+        i = rows[k]
+        for d in range(3):
+            a[i, d] = buf[k, d]
+            b[i, d] = buf[k, 3 + d]
+        c[i] = buf[k, 6]
+
+
+@njit(**JIT_PARALLEL)
+def _gather3(idx, a, buf):
+    for k in prange(idx.shape[0]):
+        i = idx[k]
+        for d in range(3):
+            buf[k, d] = a[i, d]
+
+
+@njit(**JIT_PARALLEL)
+def _scatter3(rows, buf, a):
+    for k in prange(rows.shape[0]):
+        i = rows[k]
+        for d in range(3):
+            a[i, d] = buf[k, d]
 
 
 class Halo:
@@ -82,25 +120,21 @@ class Halo:
 
     def exchange_state(self, ex, x, v, rho) -> None:
         """Refresh ``x, v, rho`` of the halo rows from the neighbours' owned rows (in place)."""
+        # packing with compiled parallel loops: numpy fancy indexing cost ~180 ns per particle here,
+        # which at 16 ranks would be ~10 % of a step (docs/performance.md, scaling model)
         for s in (LEFT, RIGHT):
-            b, idx = self._send_buf[s], self.send[s]
-            b[:, 0:3] = x[idx]
-            b[:, 3:6] = v[idx]
-            b[:, 6] = rho[idx]
+            _pack(self.send[s], x, v, rho, self._send_buf[s])
         ex.exchange(self._send_buf, self._recv_buf, tag=10)
         for s in (LEFT, RIGHT):
-            b, rows = self._recv_buf[s], self.rows[s]
-            x[rows] = b[:, 0:3]
-            v[rows] = b[:, 3:6]
-            rho[rows] = b[:, 6]
+            _unpack(self.rows[s], self._recv_buf[s], x, v, rho)
 
     def exchange_gradient(self, ex, grad) -> None:
         """Narrow halo: copy the neighbours' ``<grad rho>`` of the halo particles into their rows."""
         for s in (LEFT, RIGHT):
-            self._send_g[s][:] = grad[self.send[s]]
+            _gather3(self.send[s], grad, self._send_g[s])
         ex.exchange(self._send_g, self._recv_g, tag=11)
         for s in (LEFT, RIGHT):
-            grad[self.rows[s]] = self._recv_g[s]
+            _scatter3(self.rows[s], self._recv_g[s], grad)
 
     def exchange_rows(self, ex, values: np.ndarray) -> list:
         """Send any per-particle float64 rows (e.g. masses, shape (n, k)) once; returns per-side arrays."""
