@@ -32,7 +32,7 @@ import math
 
 import numpy as np
 
-from solver import concatenate, hydrostatic_block
+from solver import FluidParticles, concatenate, hydrostatic_block
 from solver.open_boundaries import DampingZone, OpenChannel, OpenChannelScene, RampedStream
 from solver.terms import Gravity
 
@@ -108,7 +108,10 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
     first = int(scene.fluid.id.max()) + 1 if scene.fluid.n else 0
     outflow = hydrostatic_block(np.array([x_out, y_lo, z_bed]), np.array([x_out + n_out * dx, y_hi, z_bed + ob.depth]),
                                 dx, cfg.physics.rho0, cfg.physics.c0, g_abs, first_id=first)
-    fluid = concatenate([scene.fluid, outflow])
+    fluid = remove_behind_open_sheets(concatenate([scene.fluid, outflow]), scene.bodies)
+    if scene.bodies is not None:  # the outflow fill, like the fluid blocks, keeps dx/2 from every element
+        near = scene.bodies.distance_below(fluid.x, 0.5 * dx * (1.0 - 1e-6))
+        fluid = FluidParticles(fluid.x[~near], fluid.v[~near], fluid.rho[~near], fluid.m[~near], fluid.id[~near])
     if ramp == 0.0:
         fluid.v[:, 0] = U
     body_terms = list(scene.body_terms)
@@ -117,6 +120,31 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
     fields = {k: getattr(scene, k) for k in scene.__dataclass_fields__}
     fields.update(fluid=fluid, body_terms=body_terms, channel=channel)
     return OpenChannelScene(**fields)
+
+
+def remove_behind_open_sheets(fluid: FluidParticles, elements) -> FluidParticles:
+    """The fluid without the particles behind an open sheet (a wall such as the seed's ruled surface).
+
+    A closed body's inside is found by its winding number (:func:`shipwave.bodies.remove_inside`); an
+    open sheet has no inside, only a side: a particle within the sheet's x range whose nearest element
+    centroid has the particle behind its normal, ``(r - r_s) . n_s < 0``, is removed (the normal points
+    into the fluid)."""
+    if elements is None or all(elements.closed):
+        return fluid
+    from scipy.spatial import cKDTree
+
+    behind = np.zeros(fluid.n, dtype=bool)
+    for b, closed in enumerate(elements.closed):
+        sel = elements.body == b
+        if closed or not sel.any():
+            continue
+        c, nrm = elements.centroid[sel], elements.normal[sel]
+        _, k = cKDTree(c).query(fluid.x)
+        side = np.einsum("ij,ij->i", fluid.x - c[k], nrm[k])
+        inside_x = (fluid.x[:, 0] >= c[:, 0].min()) & (fluid.x[:, 0] <= c[:, 0].max())
+        behind |= inside_x & (side < 0.0)
+    keep = ~behind
+    return FluidParticles(fluid.x[keep], fluid.v[keep], fluid.rho[keep], fluid.m[keep], fluid.id[keep])
 
 
 # ---------------------------------------------------------------------- uniform-flow acceptance
