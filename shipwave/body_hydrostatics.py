@@ -1,0 +1,100 @@
+r"""Still water around fixed bodies: measurements from a run folder (issue 3 acceptance).
+
+Reference state :math:`p=\rho_0g(z_w-z)` (:math:`z_w` the still-water level).
+From ``diagnostics.csv``: the vertical pressure force on each body against
+:math:`\rho_0gV` (V the submerged volume) over time, and the kinetic-energy
+plateau.  From every snapshot: the wall pressure :math:`p_s` of each wet element
+(recomputed from the stored particles with the run's own scene) against
+:math:`\rho_0g(z_w-z_s)`, and the number of particles inside a body (winding
+number > 0.5).
+"""
+import glob
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+
+def _scene_and_sim(run_dir):
+    import tempfile
+
+    import yaml
+
+    from shipwave.config import load_scene
+    from shipwave.scenes import build_scene
+    from solver import Simulation
+
+    rec = json.loads((Path(run_dir) / "run.json").read_text())
+    scene_dict = {k: v for k, v in rec["scene_config"].items() if k != "provenance"}
+    with tempfile.TemporaryDirectory() as tmp:  # the effective scene (dx already scaled) as a file
+        path = Path(tmp) / "scene.yaml"
+        path.write_text(yaml.safe_dump(scene_dict))
+        cfg = load_scene(path)
+    scene = build_scene(cfg)
+    return cfg, scene, Simulation(scene, t_end=1.0)
+
+
+def element_pressures(sim, snap):
+    """Wall pressures of the real elements for a snapshot state: (centroid z, p_s, shepard sum)."""
+    from solver.particles import FluidParticles
+
+    f = sim.fluid = FluidParticles(np.ascontiguousarray(snap["position"]), np.ascontiguousarray(snap["velocity"]),
+                                   np.ascontiguousarray(snap["density"]), None, snap["id"])
+    f.m = sim.scene.fluid.m[np.searchsorted(sim.scene.fluid.id, snap["id"])]
+    sim.rhs.table = None
+    sim.rhs.rebuild(f.x, f.v, f.rho, f.m)
+    sim.rhs.refresh_wall_pressure(f.x, f.v, f.rho, f.m)
+    bw = sim.rhs.bodies
+    real = bw.elements.body >= 0
+    return bw.elements.centroid[real, 2], bw.p_s[real].copy(), bw.shepard[real].copy()
+
+
+def measure(run_dir, still_level, volumes):
+    """Metrics of a finished run. ``volumes``: {body: submerged volume [m^3]}."""
+    from solver.io import read_snapshot
+    from solver.io.diagnostics import read_diagnostics
+
+    run_dir = Path(run_dir)
+    cfg, scene, sim = _scene_and_sim(run_dir)
+    g, rho0 = cfg.physics.g, cfg.physics.rho0
+    depth = still_level - min(b.min[2] for b in cfg.fluid)
+    d = read_diagnostics(run_dir / "diagnostics.csv")
+    t = np.asarray(d["time"])
+    tnd = t * math.sqrt(g / depth)
+    out = {"case": cfg.name, "dx_m": cfg.numerics.dx, "n_particles": int(scene.fluid.n),
+           "t_nondim_end": float(tnd[-1]), "bodies": {}}
+    ek = np.asarray(d["kinetic_energy"])
+    e_ref = float(scene.fluid.m.sum() * g * depth / 2)
+    tail = tnd >= 0.8 * tnd[-1]
+    out["kinetic_energy_plateau_J"] = float(ek[tail].mean())
+    out["kinetic_energy_plateau_rel"] = float(ek[tail].mean() / e_ref)
+    out["kinetic_energy_peak_J"] = float(ek.max())
+    out["wall_corrections_final"] = int(d["wall_corrections"][-1])
+    series = {"t_nondim": tnd.tolist(), "kinetic_energy": ek.tolist()}
+    for name, vol in volumes.items():
+        fz = np.asarray(d[f"force_{name}_z"]) / (rho0 * g * vol)
+        after = tnd >= 5.0  # after the start-up transient
+        out["bodies"][name] = {
+            "reference_force_N": rho0 * g * vol,
+            "force_ratio_final": float(fz[-1]),
+            "force_ratio_mean_after_5": float(fz[after].mean()),
+            "force_ratio_max_dev_after_5": float(np.abs(fz[after] - 1).max()),
+        }
+        series[f"force_ratio_{name}"] = fz.tolist()
+    snaps = []
+    for path in sorted(glob.glob(str(run_dir / "snapshots" / "particles_*.h5"))):
+        s = read_snapshot(path)
+        z, ps, shep = element_pressures(sim, s)
+        depth_s = still_level - z
+        wet = (shep >= 0.1) & (depth_s > 2 * cfg.numerics.dx)  # below the free-surface layer
+        err = np.abs(ps[wet] - rho0 * g * depth_s[wet]) / (rho0 * g * depth_s[wet])
+        inside = int((scene.bodies.winding_number(s["position"]) > 0.5).sum())
+        snaps.append({"t_nondim": float(s["time"] * math.sqrt(g / depth)), "wet_elements": int(wet.sum()),
+                      "p_s_rel_error_max": float(err.max()), "p_s_rel_error_mean": float(err.mean()),
+                      "p_s_rel_error_p95": float(np.percentile(err, 95)), "particles_inside": inside})
+    out["snapshots"] = snaps
+    out["particles_inside_max"] = max(s["particles_inside"] for s in snaps)
+    out["p_s_rel_error_p95_final"] = snaps[-1]["p_s_rel_error_p95"]
+    out["p_s_rel_error_mean_final"] = snaps[-1]["p_s_rel_error_mean"]
+    return out, series

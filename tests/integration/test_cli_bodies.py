@@ -1,0 +1,36 @@
+"""`shipwave run` on a scene with a body and probes: the force columns, probes.csv and their values.
+
+SPHERIC Test 2 at dx = 0.1 m (scale 5) for 0.1 s: the water has not reached the box, so the force on the
+box is zero and the reservoir gauge H4 reads the still column: at dx = 0.1 m the 0.55 m block holds
+5 lattice planes (0.05 .. 0.45 m) and the colour-function level set C = 0.5 of a lattice lies dx/2 above
+the top plane, at 0.50 m.
+"""
+from pathlib import Path
+
+import numpy as np
+
+from solver.diagnostics import COLUMNS
+from solver.io import read_diagnostics
+
+ROOT = Path(__file__).resolve().parents[2]
+SCENE = ROOT / "config" / "cases" / "spheric_test2.yaml"
+
+
+def test_run_with_a_body_writes_forces_and_probes(tmp_path, helpers):
+    out = tmp_path / "run"
+    res = helpers.run_cli(["run", SCENE, "--out", out, "--scale", "5", "--t-end", "0.1", "--quiet",
+                           "--set", "run.diagnostics_interval=0.02"], out)
+    assert res.code == 0, res.stderr
+    d = read_diagnostics(out / "diagnostics.csv")
+    assert list(d)[:len(COLUMNS)] == COLUMNS
+    assert [c for c in d if c.startswith(("force_box", "moment_box"))] == [
+        f"{q}_box_{a}" for q in ("force", "moment") for a in "xyz"]
+    assert np.all(d["force_box_x"] == 0.0)  # dry box: every element has p_s = 0
+    p = read_diagnostics(out / "probes.csv")
+    assert list(p)[:3] == ["time_s", "H1_height_m", "H2_height_m"]
+    # sampled at the first step end at or after each interval (and at the end): gaps of 0.02 s + < one step
+    gaps = np.diff(p["time_s"])[:-1]
+    assert p["time_s"][0] == 0.0 and p["time_s"][-1] == 0.1 and np.all((gaps >= 0.02 - 1e-12) & (gaps < 0.03))
+    assert np.all(np.abs(p["H4_height_m"] - 0.50) < 0.01)  # still column under the reservoir gauge
+    assert np.all(np.isnan(p["H1_height_m"]))  # dry gauge behind the box: no surface in the column
+    assert np.all(p["P1_pressure_Pa"] == 0.0)

@@ -1,0 +1,93 @@
+"""Hydrostatic tanks with bodies (boundary-integral walls): a submerged box and a Wigley hull at its draft.
+
+Usage (from the repository root):
+
+    python validation/hydrostatic_bodies/run.py --out results/validation/hydrostatic_bodies [--scale S]
+           [--only box|wigley] [--set numerics.body_pressure_form=symmetric]
+
+Runs ``config/cases/hydrostatic_box.yaml`` (to t sqrt(g/H) = 30) and
+``config/cases/hydrostatic_wigley.yaml`` (to t sqrt(g/H) = 30) with ``shipwave run`` unless their run
+folders under --out are already complete, then measures (``shipwave.body_hydrostatics``): the vertical
+force on the body against rho0 g V, the wall pressure of every wet element against rho0 g depth at every
+snapshot, particles inside a body at every snapshot, the kinetic-energy plateau.  Writes
+``metrics.json`` and ``hydrostatic_bodies.png``.
+"""
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+CASES = {
+    # case: (scene file, still-water level [m], {body: submerged volume [m^3]})
+    "box": ("hydrostatic_box.yaml", 0.3, {"box": 0.1**3}),
+    "wigley": ("hydrostatic_wigley.yaml", 0.112, {"hull": 4.0 / 9.0 * 1.0 * 0.186 * 0.063}),
+}
+TARGET = 0.02  # issue 3: pressure at the elements and vertical force within 2 %
+
+
+def _complete(run_dir):
+    p = run_dir / "run.json"
+    return p.is_file() and json.loads(p.read_text()).get("status") == "completed"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", default="results/validation/hydrostatic_bodies")
+    ap.add_argument("--scale", type=float, default=1.0)
+    ap.add_argument("--only", choices=sorted(CASES), action="append")
+    ap.add_argument("--set", action="append", default=[], help="scene override passed to shipwave run")
+    args = ap.parse_args(argv)
+    from shipwave.body_hydrostatics import measure
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    metrics, series = {}, {}
+    for case in args.only or sorted(CASES):
+        scene, level, volumes = CASES[case]
+        run_dir = out / case
+        if not _complete(run_dir):
+            cmd = [sys.executable, "-m", "shipwave.cli", "run", str(ROOT / "config" / "cases" / scene),
+                   "--out", str(run_dir), "--scale", str(args.scale)]
+            for s in args.set:
+                cmd += ["--set", s]
+            subprocess.run(cmd, check=True)
+        m, s = measure(run_dir, level, volumes)
+        m["wall_time_s"] = json.loads((run_dir / "run.json").read_text())["wall_time_s"]
+        m["targets"] = {"force_ratio_within": TARGET, "p_s_within": TARGET, "particles_inside": 0}
+        metrics[case], series[case] = m, s
+        body = next(iter(m["bodies"].values()))
+        print(f"{case}: dx = {m['dx_m']} m, N = {m['n_particles']}, t sqrt(g/H) = {m['t_nondim_end']:.1f}: "
+              f"F_z/(rho g V) final {body['force_ratio_final']:.4f}, mean after 5 {body['force_ratio_mean_after_5']:.4f}; "
+              f"p_s error mean/p95 at the end {m['p_s_rel_error_mean_final']:.4f}/{m['p_s_rel_error_p95_final']:.4f}; "
+              f"inside max {m['particles_inside_max']}; E_k plateau {m['kinetic_energy_plateau_rel']:.2e} of M g H/2; "
+              f"wall {m['wall_time_s']:.0f} s")
+    (out / "metrics.json").write_text(json.dumps(metrics, indent=2))
+    _figure(series, out / "hydrostatic_bodies.png")
+    print(f"metrics and figure in {out}")
+
+
+def _figure(series, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(1, 2, figsize=(10, 3.8))
+    for case, s in series.items():
+        for k, v in s.items():
+            if k.startswith("force_ratio_"):
+                ax[0].plot(s["t_nondim"], v, label=f"{case}: {k[12:]}")
+        ax[1].semilogy(s["t_nondim"], [max(e, 1e-12) for e in s["kinetic_energy"]], label=case)
+    ax[0].axhspan(1 - TARGET, 1 + TARGET, color="0.9", label="target +-2 %")
+    ax[0].set(xlabel=r"$t\sqrt{g/H}$", ylabel=r"$F_z/(\rho_0 g V)$", ylim=(0.8, 1.2))
+    ax[1].set(xlabel=r"$t\sqrt{g/H}$", ylabel="kinetic energy [J]")
+    for a in ax:
+        a.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+if __name__ == "__main__":
+    main()
