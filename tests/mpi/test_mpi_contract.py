@@ -53,6 +53,8 @@ def three_ranks(tmp_path_factory):
 
 def _check(run, serial, expect_migration=True):
     d = relative_differences(run, serial)
+    print(f"relative differences to serial: {d}; migrated {int(run.get('migrated', 0))}, "
+          f"rebalances {int(run.get('rebalances', 0))}")  # shown with pytest -rP
     assert float(run["time"]) == pytest.approx(float(serial["time"]), rel=1e-12)
     assert d["x"] < TOL_X, d
     assert d["v"] < 1e-8 and d["rho"] < 1e-10, d
@@ -81,4 +83,5 @@ def test_three_ranks_match_serial_after_migration_and_rebalance(one_rank, three_
 def test_a_missing_gradient_exchange_is_caught(one_rank, two_ranks):
     """Negative control: without the halo's <grad rho>, pass 2 is wrong near the cut."""
     d = relative_differences(two_ranks["no-gradient-exchange"], one_rank["serial"])
+    print(f"negative control, relative differences to serial: {d}")
     assert d["x"] > 1e3 * TOL_X, d

@@ -32,6 +32,7 @@ def test_wall_elements_same_state_and_force_as_serial(runs, ranks):
     d = relative_differences(run, serial)
     assert d["x"] < 1e-10 and d["v"] < 1e-8 and d["rho"] < 1e-10, d
     f, fs = run["force_box"][:3], serial["force_box"][:3]
+    print(f"{ranks} ranks: relative differences to serial {d}; force {f} vs {fs} N")  # pytest -rP
     assert np.linalg.norm(fs) > 1.0, "the flow has not reached the block: the test would not test the elements"
     assert np.abs(f - fs).max() < 1e-9 * np.linalg.norm(fs), (f, fs)
     if ranks > 1:
