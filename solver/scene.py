@@ -46,7 +46,7 @@ class Scene:
     body_terms: list
     walls: MirrorWalls = None
     bodies: SurfaceElements = None
-    body_pressure_form: str = "difference"
+    body_pressure_form: str = "symmetric"
     gravity: tuple = (0.0, 0.0, -9.81)
     domain_lo: np.ndarray = field(default_factory=lambda: np.full(3, -np.inf))
     domain_hi: np.ndarray = field(default_factory=lambda: np.full(3, np.inf))

@@ -62,7 +62,7 @@ numerics:                          # required section
   alpha: 0.01                      # artificial viscosity, >= 0; default 0.01
   neighbour_skin: 0.05             # Verlet skin / kernel support radius, [0, 1]; default 0.05
   density_bound: 0.2               # stop if max |rho - rho0|/rho0 exceeds this, (0, 1]; default 0.2
-  body_pressure_form: difference   # next to bodies: difference | symmetric; default difference
+  body_pressure_form: symmetric    # next to bodies: symmetric | difference; default symmetric
 
 run:                               # required section
   t_end: 0.3                       # physical end time, s, > 0; REQUIRED

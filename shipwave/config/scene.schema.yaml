@@ -375,15 +375,18 @@ properties:
         x-fix: "give a fraction in (0, 1]"
         examples: [0.2]
       body_pressure_form:
-        enum: [difference, symmetric]
-        default: difference
+        enum: [symmetric, difference]
+        default: symmetric
         description: >-
-          Pressure gradient next to bodies: difference ((p_j - p_i), removes the
-          spurious force of the discrete/continuous Shepard mismatch,
-          method_notes §4.4; measured in docs/validation.md) or symmetric
-          ((p_j + p_i), the seed's form).  Default difference.
-        x-fix: "use difference or symmetric"
-        examples: [difference]
+          Pressure gradient next to bodies: symmetric ((p_j + p_i), the seed's
+          form; its discrete/continuous Shepard mismatch leaves ~0.05 (H/h) g at
+          rest on a lattice, method_notes §4.4, but the particles settle and it
+          survives impacts) or difference ((p_j - p_i), 13x smaller force at
+          rest but no restoring force on the wall layer: it drifts in still water
+          and blew up at the SPHERIC Test 2 impact; docs/validation.md).  Default
+          symmetric.
+        x-fix: "use symmetric or difference"
+        examples: [symmetric]
   run:
     type: object
     additionalProperties: false

@@ -17,7 +17,7 @@ def test_box_body_and_probes_parse_and_round_trip(tmp_path):
                    probes=[{"name": "P1", "quantity": "pressure", "position": [0.05, 0.05, 0.03]}])
     cfg = load_scene(write_scene(tmp_path, d))
     assert cfg.bodies[0].kind == "box" and cfg.bodies[0].param("min") == (0.05, 0.02, 0.02)
-    assert cfg.bodies[0].element_size is None and cfg.numerics.body_pressure_form == "difference"
+    assert cfg.bodies[0].element_size is None and cfg.numerics.body_pressure_form == "symmetric"
     assert cfg.probes[0].quantity == "pressure"
     again = load_scene(write_scene(tmp_path, cfg.to_dict(provenance=False), "again.yaml"))
     assert again.bodies == cfg.bodies and again.probes == cfg.probes
