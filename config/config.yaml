@@ -39,6 +39,18 @@ cases:
         # bounds of tests/verification/test_hydrostatic_tank.py
         targets: {bottom_pressure_rel_error: 0.01, surface_drift_dx: 0.5}
 
+  break1:              # seed Table I (breaking wave on a flared channel wall), open-channel cases of issue 5
+    enabled: false
+    pending_reason: "open-channel case of issue 5; Table I size (4e6 particles) is a cluster run"
+    scene: config/cases/break1.yaml
+    scales: [1]
+
+  break2:
+    enabled: false
+    pending_reason: "open-channel case of issue 5; Table I size (32e6 particles) is a cluster run"
+    scene: config/cases/break2.yaml
+    scales: [1]
+
   spheric_test2:       # SPHERIC Test 2 (Kleefsman 2005): 3D dam break on a box, gauges and pressures
     # Not in the default campaign: at scale 3 (dx 0.06 m, 2880 particles) 0.46 s of simulated time took
     # 141 s here, so the 6 s of the experiment cost about 30 min on 2 cores.  Enable it for a longer run.

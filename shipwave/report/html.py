@@ -16,7 +16,7 @@ def _table(t):
     head = "".join(f"<th>{html.escape(h)}</th>" for h in t["header"])
     body = []
     for r in t["rows"]:
-        cls = ' class="notrun"' if "not run" in [str(c) for c in r] else ""
+        cls = ' class="notrun"' if any(str(c).startswith("not run") for c in r) else ""
         body.append(f"<tr{cls}>" + "".join(f"<td>{html.escape(_fmt(c))}</td>" for c in r) + "</tr>")
     return f"<h2>{html.escape(t['title'])}</h2>\n<table><tr>{head}</tr>\n" + "\n".join(body) + "</table>\n"
 

@@ -93,17 +93,19 @@ def _runs_by_case(camp):
 def table_seed(camp, key, ours):
     """Seed table ``key`` with our columns ``ours`` (name -> function(run record) or None)."""
     seed = seed_tables()[key]
-    runs = _runs_by_case(camp)
+    runs = {k.lower(): v for k, v in _runs_by_case(camp).items()}  # campaign case "break1" is seed "Break1"
+    pending = {c.lower(): r for c, r in camp.pending}
     header = ["case"] + [f"{c} [{seed['units'][c]}] (seed)" for c in seed["columns"]] + list(ours) + ["status"]
     rows = []
     for case, vals in seed["rows"].items():
         base = [case] + [vals[c] for c in seed["columns"]]
-        if case in runs:
-            for r in runs[case]:
+        if case.lower() in runs:
+            for r in runs[case.lower()]:
                 rec = r.record()
                 rows.append(base + [fn(rec) for fn in ours.values()] + [f"scale {r.scale}: {rec.get('status')}"])
         else:
-            rows.append(base + [None] * len(ours) + [NOT_RUN])
+            reason = pending.get(case.lower())
+            rows.append(base + [None] * len(ours) + [NOT_RUN if reason is None else f"{NOT_RUN}: {reason}"])
     return seed["title"], header, rows
 
 
