@@ -45,7 +45,7 @@ def _clean(t, v):
 
 
 def phase_lag(s, e, step, max_lag=None):
-    """Lag [units of ``step``-spaced samples times step] maximising the cross-correlation of s and e."""
+    """Lag (in the units of ``step``) maximising the normalised cross-correlation of s and e; None if either is constant."""
     s = np.asarray(s, float) - np.mean(s)
     e = np.asarray(e, float) - np.mean(e)
     n = s.size
@@ -62,6 +62,8 @@ def phase_lag(s, e, step, max_lag=None):
         den = math.sqrt(float(np.dot(a, a)) * float(np.dot(b, b)))
         cc[i] = np.dot(a, b) / den if den > 0 else -np.inf
     i = int(np.argmax(cc))
+    if not np.isfinite(cc[i]):
+        return None  # a constant series has no phase
     frac = 0.0
     if 0 < i < lags.size - 1:
         y0, y1, y2 = cc[i - 1], cc[i], cc[i + 1]
@@ -90,7 +92,7 @@ def series_metrics(t_sim, v_sim, t_ref, v_ref, step=None, max_lag=None):
         "n_samples": int(t.size), "range": [float(t[0]), float(t[-1])], "step": dt,
         "rms": rms, "nrms": rms / rng if rng > 0 else None, "max_error": float(abs(d[k])),
         "max_error_at": float(t[k]), "correlation": r,
-        "phase_lag": phase_lag(s, e, dt, max_lag) if t.size >= 4 else None,
+        "phase_lag": phase_lag(s, e, dt, max_lag) if t.size >= 4 and r is not None else None,
         "reference_range": rng, "bias": float(np.mean(d)),
     }
 

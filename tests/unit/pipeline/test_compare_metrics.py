@@ -38,6 +38,12 @@ def test_phase_lag_sign_and_value_on_a_pulse_train():
     assert m["step"] == pytest.approx(2.5e-3)  # resampled at the coarser step
 
 
+def test_constant_series_has_no_correlation_and_no_phase():
+    t = np.linspace(0.0, 1.0, 101)
+    m = series_metrics(t, np.zeros_like(t), t, np.sin(6 * t))   # e.g. a gauge that stays dry
+    assert m["correlation"] is None and m["phase_lag"] is None and m["rms"] > 0
+
+
 def test_common_grid_is_the_overlap():
     g = common_grid(np.linspace(0.5, 3.0, 11), np.linspace(0.0, 2.0, 2001))
     assert g[0] == pytest.approx(0.5) and g[-1] <= 2.0 + 1e-12 and g[1] - g[0] == pytest.approx(0.25)
