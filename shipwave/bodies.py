@@ -5,7 +5,9 @@ A box becomes a structured tiling of near-square elements
 solid-angle formula then tile each face exactly); a Wigley hull is made by the
 hull stage (:func:`shipwave.hull.make_body`); a file is a ``shipwave-hull``
 HDF5 file written by ``shipwave hull``.  Element size defaults to 0.5 h
-(method_notes §4.3: gamma error < 6.4e-4 there).
+for boxes (method_notes §4.3: gamma error < 6.4e-4 for squares of side 0.5 h).  A
+triangulated hull's element size is its longest edge; a triangle with edge 0.75 h has
+sqrt(area) ~ 0.45 h, so 0.75 h is the default there (the square-patch error is set by sqrt(area)).
 """
 import numpy as np
 
@@ -20,7 +22,7 @@ def body_elements(cfg):
     h = cfg.numerics.h
     bodies = []
     for j, b in enumerate(cfg.bodies):
-        size = b.element_size if b.element_size is not None else 0.5 * h
+        size = b.element_size if b.element_size is not None else (0.5 if b.kind == "box" else 0.75) * h
         if b.kind == "box":
             el = SurfaceElements.box(b.param("min"), b.param("max"), size, b.name)
             bodies.append({"name": b.name, "centroid": el.centroid, "area": el.area, "normal": el.normal,

@@ -130,11 +130,13 @@ def _body_problems(d: dict) -> list[Problem]:
                                "give every body its own name"))
         names.setdefault(b["name"], j)
         es = b.get("element_size")
-        if es is not None and es > 0.5 * h * (1 + 1e-9):
+        # boxes: square side; hulls: longest triangle edge (sqrt(area) ~ 0.6 edge)
+        limit = 0.5 * h if "box" in b else 1.0 * h
+        if es is not None and es > limit * (1 + 1e-9):
             out.append(Problem(("bodies", j, "element_size"),
-                               f"{show(es)} m is larger than 0.5 h = {show(0.5 * h)} m (method_notes §4.3: the wall "
-                               "terms lose accuracy quickly above that)",
-                               f"use at most {show(0.5 * h)} m, or null for 0.5 h"))
+                               f"{show(es)} m is larger than {show(limit)} m ({'0.5 h for box squares' if 'box' in b else 'h for triangle edges'}; "
+                               "method_notes §4.3: the wall terms lose accuracy quickly above that)",
+                               f"use at most {show(limit)} m, or null for the default"))
         if "box" in b:
             lo, hi = b["box"]["min"], b["box"]["max"]
             if not all(hi[i] > lo[i] for i in range(3)):

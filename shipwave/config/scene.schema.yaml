@@ -156,7 +156,7 @@ properties:
           type: [number, "null"]
           exclusiveMinimum: 0
           default: null
-          description: "Target element size, m (box and wigley only; <= 0.5 h). Default null: 0.5 h."
+          description: "Target element size, m (box: square side <= 0.5 h; wigley: longest triangle edge <= h). Default null: 0.5 h for a box, 0.75 h for a Wigley hull (sqrt(area) ~ 0.45 h)."
           x-fix: "give a size in metres, at most half the smoothing length, or null"
   probes:
     type: array
