@@ -64,6 +64,12 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
         raise _error(cfg, "open_boundaries.inflow.depth",
                      f"puts the still-water level bed + depth = {z_bed + ob.depth:g} m at or above the domain top "
                      f"{dom.max[2]:g} m", "raise domain.max z above the free surface or reduce the depth")
+    layers = ob.depth / dx
+    if abs(layers - round(layers)) > 1e-6 * max(1.0, layers):
+        raise _error(cfg, "open_boundaries.inflow.depth",
+                     f"{ob.depth:g} m is not a whole number of dx = {dx:g} m, so the inflow lattice would carry "
+                     f"only {math.floor(layers + 1e-9)} layers = {math.floor(layers + 1e-9) * dx:g} m of depth",
+                     "choose dx (or --scale) so that depth / dx is an integer")
     if cfg.physics.u_max < U:
         raise _error(cfg, "physics.u_max",
                      f"is {cfg.physics.u_max:g} m/s, below the stream velocity {U:g} m/s, so c0 "

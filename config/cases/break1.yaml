@@ -13,7 +13,7 @@
 #   z = 0 and right wall y = 0 upstream of the ruled surface (mirror walls: "solid walls" of the
 #   seed, taken free-slip as everywhere in this solver).
 # * fluid volume at t = 0: 25 x 12 x 1 m minus the wedge behind the wall (~52 m^3) ~ 248 m^3,
-#   i.e. 3.9e6 particles at dx = 0.04 (seed: 4e6).
+#   i.e. 3.8e6 particles at dx = 0.04 (seed: 4e6; 3.1e7 at dx = 0.02, seed: 3.2e7).
 # * no damping zone (the seed mentions none; the default 2 pi U^2/g = 25 m would cover the whole
 #   channel); outflow buffer at x = 25 (free outflow).
 # * start-up ramp 1 s = 0.25 flow-throughs (not given in the seed); t_end = 18 sqrt(H/g) = 5.75 s,

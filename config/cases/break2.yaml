@@ -1,5 +1,5 @@
 # Break2 (seed §III, Table I): as Break1 (see break1.yaml for the reconstruction) at dx = 0.02 m
-# (3.1e7 particles here, seed: 3.2e7).
+# (3.1e7 particles, seed: 3.2e7).
 #
 # Seed data: inflow height H = 1 m, Fn_H = U / sqrt(g H) = 2 -> U = 6.264 m/s; forced inflow,
 # free outflow, solid bottom and side walls; the right wall (looking downstream, +x) is the

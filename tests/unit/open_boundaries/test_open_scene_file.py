@@ -63,6 +63,8 @@ def test_absent_key_is_a_closed_scene(tmp_path):
     (lambda d: d["fluid"][0]["box"]["min"].__setitem__(1, 0.005), "fluid[0].box.min", "whole number of dx"),
     (lambda d: d["domain"]["min"].__setitem__(0, -0.02), "domain", "inflow buffer"),
     (lambda d: d["physics"].__setitem__("u_max", 0.1), "physics.u_max", "below the stream velocity"),
+    (lambda d: d["open_boundaries"]["inflow"].__setitem__("depth", 0.095), "open_boundaries.inflow.depth",
+     "not a whole number of dx"),
     (lambda d: d["open_boundaries"]["outflow"].__setitem__("position", 0.05), "open_boundaries.outflow.position",
      "downstream"),
     (lambda d: d["open_boundaries"]["damping"].__setitem__("length", 0.5), "open_boundaries.damping.length",
