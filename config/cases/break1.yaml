@@ -20,15 +20,16 @@
 #   the time of the seed's Figures 7-9.
 #
 # The wall is a shipwave-hull file, results/hull/ruled_L20.h5; generate it with an element size
-# <= 0.5 h of the run, e.g. for --scale 8 (dx = 0.32 m, h = 0.426 m; the run reported in docs/validation.md):
+# <= 0.5 h of the run, e.g. for --scale 8.3333333333 (dx = 1/3 m, h = 0.443 m; docs/validation.md):
 #   shipwave hull --ruled --ruled-length 20 --element-size 0.21 --out results/hull/ruled_L20.h5
+# (--scale 6.25, dx = 0.25 m: --element-size 0.16).  --scale must keep H / dx = 1 m / dx an integer.
 # (at the seed's dx = 0.04: --element-size 0.026, ~7e5 elements).
 
 name: break1
 description: "Seed Break1: Fn_H = 2 stream along a flared ruled wall (L = 20 m reconstruction), dx = 0.04"
 
 domain:
-  min: [-2.6, 0.0, 0.0]            # the inflow buffer: 6 planes + 1 dx upstream of x = 0 at dx <= 0.32
+  min: [-2.6, 0.0, 0.0]            # the inflow buffer: 6 planes + 1 dx upstream of x = 0 at dx <= 1/3
   max: [27.4, 12.0, 6.0]           # the outflow buffer past x = 25; room above for the splash-up
 
 walls:

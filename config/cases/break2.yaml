@@ -21,7 +21,7 @@
 #   the time of the seed's Figures 7-9.
 #
 # The wall is a shipwave-hull file, results/hull/ruled_L20.h5; generate it with an element size
-# <= 0.5 h of the run, e.g. for --scale 16 (dx = 0.32 m, h = 0.426 m):
+# <= 0.5 h of the run, e.g. for --scale 16.6666666667 (dx = 1/3 m, h = 0.443 m; H / dx must be an integer):
 #   shipwave hull --ruled --ruled-length 20 --element-size 0.21 --out results/hull/ruled_L20.h5
 # (at the seed's dx = 0.02: --element-size 0.013, ~3e6 elements).
 
@@ -29,7 +29,7 @@ name: break2
 description: "Seed Break2: Fn_H = 2 stream along a flared ruled wall (L = 20 m reconstruction), dx = 0.02"
 
 domain:
-  min: [-2.6, 0.0, 0.0]            # the inflow buffer: 6 planes + 1 dx upstream of x = 0 at dx <= 0.32
+  min: [-2.6, 0.0, 0.0]            # the inflow buffer: 6 planes + 1 dx upstream of x = 0 at dx <= 1/3
   max: [27.4, 12.0, 6.0]           # the outflow buffer past x = 25; room above for the splash-up
 
 walls:
