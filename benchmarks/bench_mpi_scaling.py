@@ -107,6 +107,7 @@ def worker(a):
     if a.mpi:
         # the exchange alone, after a barrier (no waiting for a slower neighbour): its pure cost
         rhs, ex = sim.rhs, sim.rhs.ex
+        msgs1, bytes1 = ex.messages, ex.bytes  # the steps' traffic, without these extra exchanges
         pure_state, pure_grad = [], []
         for _ in range(20):
             comm.Barrier()
@@ -124,7 +125,7 @@ def worker(a):
         total = sum(steps)
         local = np.array([rt["halo"], tm["migrate"], tm["rebalance"], rt["pass1"] + rt["pass2"],
                           rt["neighbours"], sim.rhs.halo.n_halo, sim.fluid.n,
-                          sim.rhs.ex.messages - msgs0, sim.rhs.ex.bytes - bytes0])
+                          msgs1 - msgs0, bytes1 - bytes0])
         allv = comm.gather(local, root=0)
         if rank == 0:
             allv = np.array(allv)

@@ -48,13 +48,19 @@ def mpi_main(body):
         comm.Abort(1)
 
 
-def simulation_factory(halo="wide", rebalance_threshold=0.1):
-    """A ``Simulation``-compatible constructor that builds the distributed driver on COMM_WORLD."""
+def simulation_factory(halo=None, rebalance_threshold=0.1):
+    """A ``Simulation``-compatible constructor that builds the distributed driver on COMM_WORLD.
+
+    ``halo=None`` chooses: ``'wide'`` when the scene has boundary-integral bodies (their wall
+    pressures need the fluid within 2R), else ``'narrow'`` -- measured faster on the 200k dam break
+    and predicted faster at 16 ranks by the scaling model (docs/performance.md §5): the wide halo's
+    extra pass 1 on the inner halo costs more than a second small message per stage."""
     from .comm import world
     from .simulation import DistributedSimulation
 
     def make(scene, t_end, **kwargs):
-        return DistributedSimulation(scene, t_end, world(), halo=halo, rebalance_threshold=rebalance_threshold,
+        mode = halo or ("wide" if getattr(scene, "bodies", None) is not None else "narrow")
+        return DistributedSimulation(scene, t_end, world(), halo=mode, rebalance_threshold=rebalance_threshold,
                                      **kwargs)
 
     return make

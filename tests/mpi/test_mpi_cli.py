@@ -63,8 +63,9 @@ def test_bad_input_under_mpiexec_is_one_message_and_exit_2(tmp_path):
 
 
 def test_too_many_ranks_for_the_domain_is_a_clear_error(tmp_path):
-    # the 1 m tank is 24 cells of 0.042 m: at most 8 slabs of 3 cells; --scale 2 doubles the cell -> 4 slabs
-    r = run_mpi(5, [*SHIPWAVE, *RUN, "--scale", "2", "--out", tmp_path / "o"], timeout=180)
+    # the 1 m tank is 24 cells of 0.042 m; --scale 3 triples the cell -> 8 cells: at most 4 slabs of the
+    # narrow halo's 2 cells (the default without bodies)
+    r = run_mpi(5, [*SHIPWAVE, *RUN, "--scale", "3", "--out", tmp_path / "o"], timeout=180)
     assert r.returncode == 2, (r.stdout, r.stderr)
     assert "cannot split the run over 5 ranks" in r.stderr and "Fix: run on at most 4 ranks" in r.stderr, r.stderr
 
