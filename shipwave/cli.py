@@ -114,7 +114,7 @@ def run_scene(cfg, out, quiet=False):
         probes = ProbeRecorder(cfg.probes, Path(out) / "probes.csv", walls_from_scene(cfg.to_dict()), scene.dx)
         sim.add_callback(probes, cfg.run.diagnostics_interval)
     rec = sim.run()
-    if probes is not None:
+    if probes is not None and getattr(sim, "root", True):  # under mpiexec only rank 0 holds the samples
         probes.finish()
     return rec
 
