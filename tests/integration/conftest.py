@@ -301,7 +301,10 @@ def assert_no_traceback(*texts: str) -> None:
         assert "Traceback" not in t, t
 
 
+_THIS_MODULE = sys.modules[__name__]  # captured now: other folders' conftest.py also import as "conftest"
+
+
 @pytest.fixture(scope="session")
 def helpers():
     """This module, so tests can call ``helpers.check_xdmf(...)`` etc."""
-    return sys.modules[__name__]
+    return _THIS_MODULE
