@@ -33,7 +33,9 @@ def test_wall_elements_same_state_and_force_as_serial(runs, ranks):
     assert d["x"] < 1e-10 and d["v"] < 1e-8 and d["rho"] < 1e-10, d
     f, fs = run["force_box"][:3], serial["force_box"][:3]
     print(f"{ranks} ranks: relative differences to serial {d}; force {f} vs {fs} N")  # pytest -rP
-    assert np.linalg.norm(fs) > 1.0, "the flow has not reached the block: the test would not test the elements"
+    # wet elements (a Shepard sum >= 0.1) give a non-zero pressure force: ~0.9 N here, the hydrostatic
+    # push of the few-cm-deep front on the block's 0.04 x 0.05 m face
+    assert np.linalg.norm(fs) > 0.1, "the flow has not reached the block: the test would not test the elements"
     assert np.abs(f - fs).max() < 1e-9 * np.linalg.norm(fs), (f, fs)
     if ranks > 1:
         assert int(run["migrated_before_rebalance"]) > 0 and int(run["rebalances"]) >= 1
