@@ -52,10 +52,10 @@ cases:
     scales: [1]
 
   spheric_test2:       # SPHERIC Test 2 (Kleefsman 2005): 3D dam break on a box, gauges and pressures
-    # Not in the default campaign: at scale 3 (dx 0.06 m, 2880 particles) 0.46 s of simulated time took
-    # 141 s here, so the 6 s of the experiment cost about 30 min on 2 cores.  Enable it for a longer run.
+    # Not in the default campaign: at scale 3 (dx 0.06 m, 2880 particles) 3 s of simulated time took
+    # 592 s (one thread, loaded machine; docs/validation.md), so the 6 s of the experiment cost ~20 min.
     enabled: false
-    pending_reason: "not in the default campaign (about 30 min at scale 3 on 2 cores); set cases.spheric_test2.enabled: true"
+    pending_reason: "not in the default campaign (~20 min at scale 3 on 2 cores); set cases.spheric_test2.enabled: true"
     scene: config/cases/spheric_test2.yaml
     scales: [3]
     in_run_probes: true          # its run writes probes.csv (H1..H4 heights, P1..P8 pressures)

@@ -16,14 +16,13 @@ from pathlib import Path
 import numpy as np
 
 
-def _scene_and_sim(run_dir):
+def _scene(run_dir):
     import tempfile
 
     import yaml
 
     from shipwave.config import load_scene
     from shipwave.scenes import build_scene
-    from solver import Simulation
 
     rec = json.loads((Path(run_dir) / "run.json").read_text())
     scene_dict = {k: v for k, v in rec["scene_config"].items() if k != "provenance"}
@@ -31,21 +30,17 @@ def _scene_and_sim(run_dir):
         path = Path(tmp) / "scene.yaml"
         path.write_text(yaml.safe_dump(scene_dict))
         cfg = load_scene(path)
-    scene = build_scene(cfg)
-    return cfg, scene, Simulation(scene, t_end=1.0)
+    return cfg, build_scene(cfg)
 
 
-def element_pressures(sim, snap):
+def element_pressures(scene, snap):
     """Wall pressures of the real elements for a snapshot state: (centroid z, p_s, shepard sum)."""
-    from solver.particles import FluidParticles
-
-    f = sim.fluid = FluidParticles(np.ascontiguousarray(snap["position"]), np.ascontiguousarray(snap["velocity"]),
-                                   np.ascontiguousarray(snap["density"]), None, snap["id"])
-    f.m = sim.scene.fluid.m[np.searchsorted(sim.scene.fluid.id, snap["id"])]
-    sim.rhs.table = None
-    sim.rhs.rebuild(f.x, f.v, f.rho, f.m)
-    sim.rhs.refresh_wall_pressure(f.x, f.v, f.rho, f.m)
-    bw = sim.rhs.bodies
+    x, v, rho = (np.ascontiguousarray(snap[k]) for k in ("position", "velocity", "density"))
+    m = scene.fluid.m[np.searchsorted(scene.fluid.id, snap["id"])]  # initial ids are 0..n-1
+    rhs = scene.build_rhs()
+    rhs.rebuild(x, v, rho, m)
+    rhs.refresh_wall_pressure(x, v, rho, m)
+    bw = rhs.bodies
     real = bw.elements.body >= 0
     return bw.elements.centroid[real, 2], bw.p_s[real].copy(), bw.shepard[real].copy()
 
@@ -56,7 +51,7 @@ def measure(run_dir, still_level, volumes):
     from solver.io.diagnostics import read_diagnostics
 
     run_dir = Path(run_dir)
-    cfg, scene, sim = _scene_and_sim(run_dir)
+    cfg, scene = _scene(run_dir)
     g, rho0 = cfg.physics.g, cfg.physics.rho0
     depth = still_level - min(b.min[2] for b in cfg.fluid)
     d = read_diagnostics(run_dir / "diagnostics.csv")
@@ -85,7 +80,7 @@ def measure(run_dir, still_level, volumes):
     snaps = []
     for path in sorted(glob.glob(str(run_dir / "snapshots" / "particles_*.h5"))):
         s = read_snapshot(path)
-        z, ps, shep = element_pressures(sim, s)
+        z, ps, shep = element_pressures(scene, s)
         depth_s = still_level - z
         wet = (shep >= 0.1) & (depth_s > 2 * cfg.numerics.dx)  # below the free-surface layer
         err = np.abs(ps[wet] - rho0 * g * depth_s[wet]) / (rho0 * g * depth_s[wet])

@@ -175,7 +175,6 @@ class BoundaryIntegralWalls:
         self.h = float(h)
         self.radius = kernel.support * self.h
         self.reach = float(reach) if reach is not None else self.radius
-        self.bodies = elements
         self.elements = elements.with_mirror_images(mirror_walls, self.reach)
         self.g = np.asarray(gravity, dtype=np.float64)
         self.p_s = np.zeros(self.elements.n)
@@ -186,7 +185,7 @@ class BoundaryIntegralWalls:
 
     @property
     def names(self):
-        return self.bodies.body_names
+        return self.elements.body_names
 
     def rebuild(self, x_fluid: np.ndarray, x_rows: np.ndarray) -> None:
         """Neighbour lists between the fluid particles / all particle rows and the elements."""
@@ -215,10 +214,6 @@ class BoundaryIntegralWalls:
             arm = e.centroid[sel] - e.reference_point[b]
             out[name] = (dF[sel].sum(axis=0), np.cross(arm, dF[sel]).sum(axis=0))
         return out
-
-    def wet_fraction(self) -> float:
-        real = self.elements.body != IMAGE
-        return float((self.shepard[real] >= DRY_SHEPARD).mean()) if real.any() else 0.0
 
     def enforce_no_penetration(self, x, v, d_min) -> int:
         """Safeguard after a step (method_notes §4.5): inside an element's footprint, a particle closer than
