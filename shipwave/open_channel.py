@@ -10,6 +10,8 @@ Translation rules (the defaults are documented in the schema):
   ``(inflow.position, y min, z min)``); the outflow buffer is filled here with the
   still-water lattice;
 * ``ramp_time: 0`` starts the fluid at U (impulsive start), otherwise at rest;
+* ``outflow.mode`` picks the outflow buffer (:mod:`solver.open_boundaries.outflow`); a free
+  outflow needs the channel to hold its mirrored nodes and their support;
 * the domain must hold both buffers in x (the blow-up guard stops particles that leave it).
 
 Uniform-flow metrics (:class:`UniformFlowProbe`), sampled after the start-up over
@@ -80,6 +82,12 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
         raise _error(cfg, "open_boundaries.outflow.length", f"is {out_len:g} m, shorter than the kernel support "
                      f"3h = {R:g} m: the fluid at the outlet would miss part of its support",
                      "give at least 3h, or null for the default")
+    if ob.outflow_mode == "free" and x_out - x_in < out_len + R:
+        raise _error(cfg, "open_boundaries.outflow.mode",
+                     f"is free, whose outflow particles take the state of nodes mirrored across the outlet into "
+                     f"the fluid, up to the buffer length {out_len:g} m upstream plus the kernel support "
+                     f"3h = {R:g} m; the channel is only {x_out - x_in:g} m long",
+                     "lengthen the channel (or shorten outflow.length), or use mode: hydrostatic")
     origin = np.array([x_in, y_lo, z_bed])
     for k, b in enumerate(cfg.fluid):
         lo, hi = np.array(b.min), np.array(b.max)
@@ -108,7 +116,8 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
         sigma = 3.0 * g_abs / U if ob.sigma_max is None else float(ob.sigma_max)
         damping = DampingZone(x_out - L_d, x_out, sigma, ob.relax_density, z_bed + ob.depth, cfg.physics.rho0,
                               cfg.physics.c0, g_abs)
-    channel = OpenChannel(x_in, x_out, z_bed, ob.depth, y_lo, y_hi, RampedStream(U, ramp), out_len, damping)
+    channel = OpenChannel(x_in, x_out, z_bed, ob.depth, y_lo, y_hi, RampedStream(U, ramp), out_len, damping,
+                          ob.outflow_mode)
     # the outflow buffer's initial still-water lattice; OpenChannelSimulation moves it into the buffer
     n_out = int(math.ceil(out_len / dx - 1e-9))
     first = int(scene.fluid.id.max()) + 1 if scene.fluid.n else 0

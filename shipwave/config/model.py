@@ -159,11 +159,13 @@ class OpenBoundariesConfig:
     damping_length: Any       # m or None (2 pi U^2 / g); 0 = no damping zone
     sigma_max: Any            # 1/s or None (3 g / U)
     relax_density: bool
+    outflow_mode: str = "hydrostatic"  # hydrostatic | free (resolved: null -> by the damping zone)
 
     def to_dict(self) -> dict:
         return {"inflow": {"position": self.inflow_position, "velocity": self.velocity, "depth": self.depth,
                            "ramp_time": self.ramp_time},
-                "outflow": {"position": self.outflow_position, "length": self.outflow_length},
+                "outflow": {"position": self.outflow_position, "length": self.outflow_length,
+                            "mode": self.outflow_mode},
                 "damping": {"length": self.damping_length, "sigma_max": self.sigma_max,
                             "relax_density": self.relax_density}}
 

@@ -186,7 +186,8 @@ properties:
       buffer of lattice particles upstream of inflow.position moving with the
       ramped stream U(t) (hydrostatic pressure and density below the bed +
       depth level), an outflow buffer downstream of outflow.position with
-      deletion at its end, and a damping zone before the outlet.  The fluid
+      deletion at its end (outflow.mode: hydrostatic or free), and a damping
+      zone before the outlet.  The fluid
       blocks give the initial fill between the two planes (the outflow buffer
       is filled automatically); no walls on the x faces.  Optional; absent =
       a closed scene with no open-boundary code at all.  Default null (closed).
@@ -218,7 +219,7 @@ properties:
         additionalProperties: false
         required: [position]
         description: "The outlet plane. Required."
-        x-fix: "give {position: X_OUT}"
+        x-fix: "give {position: X_OUT, mode: free}"
         properties:
           position: {type: number, description: "x of the outlet plane, m, > inflow.position. Required.", x-fix: "give the outlet's x in metres, downstream of the inlet", examples: [1.0]}
           length:
@@ -227,6 +228,25 @@ properties:
             default: null
             description: "Outflow buffer length, m; particles past outflow.position + length are deleted. Default null: 3h + skin + dx (the kernel support and one spacing)."
             x-fix: "give a length in metres of at least the kernel support 3h, or null"
+          mode:
+            type: [string, "null"]
+            enum: [hydrostatic, free, null]
+            default: null
+            description: >-
+              What the outflow particles carry (solver/open_boundaries/outflow.py).
+              hydrostatic: the still-water state of the inflow depth, moving with
+              U(t) (u = U, p = rho0 g (bed + depth - z)); right behind a damping
+              zone, which has relaxed the flow to that state (the ship case,
+              method_notes §5.2).  free: the state of the fluid crossing the
+              outlet, extrapolated every step with zero normal gradient through
+              nodes mirrored into the fluid (Tafuni et al. 2018; density less its
+              hydrostatic gradient, so p = rho0 g (eta_local - z) for a hydrostatic
+              flow of any local level), the particles moving with their own
+              velocity; for an outlet whose flow differs from the inflow's (Break1).
+              Default null: hydrostatic when there is a damping zone
+              (damping.length > 0 or null), free without one (damping.length: 0),
+              since nothing then makes the outlet flow the still-water state.
+            x-fix: "use hydrostatic or free (or null for the default)"
       damping:
         type: object
         additionalProperties: false

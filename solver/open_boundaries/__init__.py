@@ -1,7 +1,8 @@
 """Open boundaries for channel flows in the ship frame (method_notes §5; seed §III).
 
 An inflow buffer of lattice particles moving with the ramped stream, an
-outflow buffer with deletion, a damping zone before the outlet, and the
+outflow buffer with deletion (hydrostatic still-water state, or free: the fluid's state
+extrapolated, :mod:`.outflow`), a damping zone before the outlet, and the
 bookkeeping of variable particle counts.  Only scenes that name an open
 channel use this package: :class:`OpenChannelScene` builds an
 :class:`OpenRightHandSide` (extra imposed rows) and runs under
@@ -11,6 +12,7 @@ from .buffers import InflowBuffer, OutflowBuffer, buffer_planes, hydrostatic_den
 from .channel import OpenBoundaries, OpenChannel, lattice_coordinates
 from .counts import GrowingArrays, IdAllocator, apply_count_changes
 from .damping import DampingZone
+from .outflow import MODES as OUTFLOW_MODES, FreeOutflow, HydrostaticOutflow, make_outflow
 from .rhs import OpenRightHandSide
 from .scene import OpenChannelScene
 from .simulation import BUFFER, OpenChannelSimulation
@@ -18,4 +20,5 @@ from .stream import RampedStream
 
 __all__ = ["InflowBuffer", "OutflowBuffer", "buffer_planes", "hydrostatic_density", "OpenBoundaries", "OpenChannel",
            "lattice_coordinates", "GrowingArrays", "IdAllocator", "apply_count_changes", "DampingZone",
+           "OUTFLOW_MODES", "FreeOutflow", "HydrostaticOutflow", "make_outflow",
            "OpenRightHandSide", "OpenChannelScene", "BUFFER", "OpenChannelSimulation", "RampedStream"]

@@ -1,12 +1,17 @@
 """The open-boundary state of one run: both buffers, the damping zone, the id allocator and the
-flux bookkeeping, and the imposed rows they give the right-hand side at any stage time."""
+flux bookkeeping, and the imposed rows they give the right-hand side at any stage time.
+
+The outflow buffer is the class of the channel's ``outflow_mode`` (:mod:`.outflow`:
+``hydrostatic`` imposes the still-water state of the inflow depth, ``free`` extrapolates
+the state of the fluid crossing the outlet)."""
 from dataclasses import dataclass
 
 import numpy as np
 
-from .buffers import InflowBuffer, OutflowBuffer, buffer_planes
+from .buffers import InflowBuffer, buffer_planes
 from .counts import IdAllocator, apply_count_changes, take_rows
 from .damping import DampingZone
+from .outflow import MODES, make_outflow
 from .stream import RampedStream
 
 
@@ -20,6 +25,8 @@ class OpenChannel:
     stream : the imposed stream U(t).
     outflow_length : outflow buffer length [m]; None = the support radius plus skin plus dx.
     damping : the damping zone or None.
+    outflow_mode : ``"hydrostatic"`` (the still-water state of the inflow depth, moving with U) or
+        ``"free"`` (the crossing fluid's state extrapolated through mirrored nodes); :mod:`.outflow`.
     """
 
     x_in: float
@@ -31,8 +38,11 @@ class OpenChannel:
     stream: RampedStream
     outflow_length: float = None
     damping: DampingZone = None
+    outflow_mode: str = "hydrostatic"
 
     def __post_init__(self):
+        if self.outflow_mode not in MODES:
+            raise ValueError(f"unknown outflow mode {self.outflow_mode!r}; choose one of {', '.join(MODES)}")
         if not self.x_out > self.x_in:
             raise ValueError(f"outflow position {self.x_out} m must be downstream of the inflow position {self.x_in} m")
         if not self.depth > 0.0:
@@ -58,7 +68,8 @@ class OpenBoundaries:
 
     COUNTERS = ("created", "deleted", "entered", "left", "backflow")
 
-    def __init__(self, channel: OpenChannel, dx, radius, skin, rho0, c0, g_abs, first_id, id_stride=1):
+    def __init__(self, channel: OpenChannel, dx, radius, skin, rho0, c0, g_abs, first_id, id_stride=1,
+                 gravity=None, kernel=None, h=None):
         self.channel = channel
         self.stream = channel.stream
         self.dx = float(dx)
@@ -74,7 +85,12 @@ class OpenBoundaries:
                              f"lattice point at dx = {dx:g} m")
         self.inflow = InflowBuffer(ch.x_in, self.n_planes, dx, y, z, ch.z_surface, rho0, c0, g_abs, self.ids)
         out_len = ch.outflow_length if ch.outflow_length is not None else radius + skin + dx
-        self.outflow = OutflowBuffer(ch.x_out, out_len, ch.z_surface, rho0, c0, g_abs)
+        gravity = (0.0, 0.0, -self.g_abs) if gravity is None else gravity
+        if ch.outflow_mode == "free" and (kernel is None or h is None):
+            raise ValueError("a free outflow extrapolates with the kernel: give kernel and h")
+        self.outflow = make_outflow(ch.outflow_mode, ch.x_out, out_len, z_surface=ch.z_surface, rho0=rho0, c0=c0,
+                                    gravity=gravity, stream=self.stream, radius=radius,
+                                    kernel_value=None if kernel is None else kernel.value, h=h)
         self.damping = ch.damping
         self.time = 0.0
         self.totals = {k: 0 for k in self.COUNTERS}
@@ -96,8 +112,11 @@ class OpenBoundaries:
     def start_fluid(self, fluid):
         """Initial fluid outside [x_in - L_b, x_out) is moved into the buffers' bookkeeping: particles
         downstream of the outlet become outflow particles, those upstream of the inflow buffer are
-        dropped (the inflow buffer already fills its slab)."""
-        return self.update(fluid, count=False)
+        dropped (the inflow buffer already fills its slab); a free outflow then takes its first
+        extrapolated state."""
+        fluid = self.update(fluid, count=False)
+        self.outflow.after_step(fluid, self.time)
+        return fluid
 
     # ------------------------------------------------------------------ count changes
     def update(self, fluid, count=True):
@@ -113,10 +132,10 @@ class OpenBoundaries:
         out = x >= ch.x_out
         back = x < ch.x_in - self.length
         if out.any():
-            self.outflow.admit(fluid.x[out], fluid.m[out], fluid.id[out], S)
+            self.outflow.admit_rows(fluid.x[out], fluid.v[out], fluid.rho[out], fluid.m[out], fluid.id[out], self.time)
         entered = self.inflow.take_crossed(S, U)
         created = self.inflow.create(S, self.ids)
-        deleted, _ = self.outflow.delete_expired(S)
+        deleted, _ = self.outflow.expire(self.time)
         new = apply_count_changes(fluid, out | back, entered)
         step = {"created": created, "deleted": deleted + int(back.sum()), "entered": entered.n,
                 "left": int(out.sum()), "backflow": int(back.sum())}
@@ -131,14 +150,16 @@ class OpenBoundaries:
     # ------------------------------------------------------------------ imposed rows
     def imposed_state(self, t=None):
         """Positions, velocities, densities, masses of the imposed rows (inflow then outflow) at time t."""
+        t = self.time if t is None else t
         S = self.displacement(t)
         U = self.velocity(t)
-        xi = np.concatenate((self.inflow.xi, self.outflow.xi))
-        x = xi.copy()
-        x[:, 0] += S
-        v = np.zeros_like(x)
-        v[:, 0] = U
-        return x, v, np.concatenate((self.inflow.rho, self.outflow.rho)), np.concatenate((self.inflow.m, self.outflow.m))
+        xi = self.inflow.xi.copy()
+        xi[:, 0] += S
+        vi = np.zeros_like(xi)
+        vi[:, 0] = U
+        xo, vo = self.outflow.state(t)
+        return (np.concatenate((xi, xo)), np.concatenate((vi, vo)), np.concatenate((self.inflow.rho, self.outflow.rho)),
+                np.concatenate((self.inflow.m, self.outflow.m)))
 
     def imposed_gradient(self, gravity) -> np.ndarray:
         """Renormalised density gradient of the hydrostatic buffer field, rho0 g / c0^2 [kg/m^4]."""
@@ -149,6 +170,11 @@ class OpenBoundaries:
         if self.damping is None:
             return 0
         return self.damping.apply(fluid, dt, self.velocity())
+
+    def after_step(self, fluid) -> int:
+        """The outflow buffer's update after a step at ``self.time`` (a free outflow extrapolates the
+        fluid's state; the hydrostatic one has nothing to do); returns the rows left unchanged."""
+        return self.outflow.after_step(fluid, self.time)
 
     def all_ids(self) -> np.ndarray:
         return np.concatenate((self.inflow.id, self.outflow.id))

@@ -53,7 +53,7 @@ class OpenRightHandSide(RightHandSide):
             self.gravity = self.params[self._g_slot:self._g_slot + 3].copy()
         self.n_buffer = 0
         self.n_buffer_ghost = 0
-        self.S_build = 0.0
+        self._buf_build = np.zeros((0, 3))
         self._rows = GrowingArrays({"x": ((3,), float), "v": ((3,), float), "rho": ((), float),
                                     "p": ((), float), "V": ((), float), "grad": ((3,), float)})
         self._fluid_rows = GrowingArrays({"lam": ((), float), "fallback": ((), np.int8),
@@ -66,13 +66,8 @@ class OpenRightHandSide(RightHandSide):
         n = x_fluid.shape[0]
         reach = self.radius + self.skin
         op = self.open
-        self.S_build = op.displacement()
-        xi = np.concatenate((op.inflow.xi, op.outflow.xi))
-        self._buf_rho = np.concatenate((op.inflow.rho, op.outflow.rho))
-        self._buf_m = np.concatenate((op.inflow.m, op.outflow.m))
-        self._buf_xi = xi
-        xb = xi.copy()
-        xb[:, 0] += self.S_build
+        xb, _, _, _ = op.imposed_state()
+        self._buf_build = xb  # buffer positions at the build (max_displacement)
         self.n_ghost = self.walls.select(x_fluid, reach) if self.walls is not None else 0
         self.n_buffer = xb.shape[0]
         if self.buffer_walls is not None:
@@ -91,8 +86,12 @@ class OpenRightHandSide(RightHandSide):
         self.timers["neighbours"] += time.perf_counter() - t0
 
     def max_displacement(self, x_fluid) -> float:
-        """Largest displacement since the rebuild of a fluid row or of the buffers (they move by S(t))."""
-        return max(super().max_displacement(x_fluid), abs(self.open.displacement() - self.S_build))
+        """Largest displacement since the rebuild of a fluid row or of a buffer row (at ``open.time``)."""
+        d = super().max_displacement(x_fluid)
+        if self.n_buffer:
+            xb, _, _, _ = self.open.imposed_state()
+            d = max(d, float(np.sqrt(((xb - self._buf_build) ** 2).sum(axis=1).max())))
+        return d
 
     def _allocate(self, n, n_other):
         """Rows with spare capacity (views of :class:`GrowingArrays`): counts change at every rebuild."""
@@ -117,13 +116,12 @@ class OpenRightHandSide(RightHandSide):
         b1 = b0 + self.n_buffer
         if self.n_buffer == 0:
             return
-        self.x[b0:b1] = self._buf_xi
-        self.x[b0:b1, 0] += op.displacement(t)
-        self.v[b0:b1] = 0.0
-        self.v[b0:b1, 0] = op.velocity(t)
-        self.rho[b0:b1] = self._buf_rho
-        self.eos.pressure(self._buf_rho, self.p[b0:b1])
-        np.divide(self._buf_m, self._buf_rho, out=self.V[b0:b1])
+        xb, vb, rb, mb = op.imposed_state(t)
+        self.x[b0:b1] = xb
+        self.v[b0:b1] = vb
+        self.rho[b0:b1] = rb
+        self.eos.pressure(rb, self.p[b0:b1])
+        np.divide(mb, rb, out=self.V[b0:b1])
         self.grad[b0:b1] = op.imposed_gradient(self.gravity)
         if self.buffer_walls is not None and self.n_buffer_ghost:
             self.buffer_walls.update(b1, self.eos.c0, self.eos.rho0, self.x, self.v, self.rho, self.p, self.V)

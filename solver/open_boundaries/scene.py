@@ -24,7 +24,7 @@ class OpenChannelScene(Scene):
         g_abs = float(np.sqrt(np.dot(self.gravity, self.gravity)))
         first_id = int(self.fluid.id.max()) + 1 if self.fluid.n else 0
         return OpenBoundaries(self.channel, self.dx, self.kernel.support * self.h, self.skin, self.eos.rho0,
-                              self.eos.c0, g_abs, first_id)
+                              self.eos.c0, g_abs, first_id, gravity=self.gravity, kernel=self.kernel, h=self.h)
 
     def build_rhs(self, open_state=None) -> OpenRightHandSide:
         open_state = self.open_state() if open_state is None else open_state
@@ -42,7 +42,7 @@ class OpenChannelScene(Scene):
         d = ch.damping
         out["open_channel"] = {
             "inflow_x": ch.x_in, "outflow_x": ch.x_out, "bed_z": ch.z_bed, "depth": ch.depth,
-            "U": ch.stream.U, "ramp_time": ch.stream.ramp_time,
+            "U": ch.stream.U, "ramp_time": ch.stream.ramp_time, "outflow_mode": ch.outflow_mode,
             "damping": None if d is None else {"x_start": d.x_start, "x_end": d.x_end, "sigma_max": d.sigma_max,
                                                "relax_density": d.relax_density},
         }

@@ -5,7 +5,8 @@ buffers stay consistent -- the particle-count changes of
 :meth:`~.channel.OpenBoundaries.update` (outlet crossing, inlet crossing, new
 inflow planes, deletions), then the usual sort and rebuild; RK4 with the
 imposed rows at each stage time (:class:`~.integrators.OpenRK4`); after the
-step the damping zone.  A scene without open boundaries never reaches this code.
+step the damping zone, then the outflow buffer's update (a free outflow extrapolates the
+fluid's state into its rows, :mod:`.outflow`).  A scene without open boundaries never reaches this code.
 """
 import math
 
@@ -47,6 +48,7 @@ class OpenChannelSimulation(Simulation):
         dt = super().advance(dt_max)
         self.open.time = self.time
         self.n_damped = self.open.damp(self.fluid, dt)
+        self.open.after_step(self.fluid)
         return dt
 
     def _measure(self) -> dict:
@@ -82,7 +84,8 @@ class OpenChannelSimulation(Simulation):
         """Open-boundary totals for run.json and reports."""
         o = self.open
         return {**o.totals, "mass_in": o.mass_in, "mass_out": o.mass_out, "n_inflow_buffer": o.inflow.n,
-                "n_outflow_buffer": o.outflow.n, "inflow_planes": o.n_planes}
+                "n_outflow_buffer": o.outflow.n, "inflow_planes": o.n_planes,
+                "outflow_mode": o.outflow.mode}
 
 
 __all__ = ["OpenChannelSimulation", "BUFFER", "FLUID"]

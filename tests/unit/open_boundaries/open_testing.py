@@ -14,7 +14,7 @@ G = 9.81
 
 
 def channel_scene(dx=0.01, depth_cells=10, length_cells=30, width_cells=4, froude=0.5, ramp_time=0.0,
-                  diffusion=True, damping=True, fluid_at_stream=None):
+                  diffusion=True, damping=True, fluid_at_stream=None, outflow_mode="hydrostatic"):
     """Open channel x in [0, L] between free-slip side walls y = 0, W over a free-slip bed z = 0."""
     H, L, W = depth_cells * dx, length_cells * dx, width_cells * dx
     U = froude * math.sqrt(G * H)
@@ -33,7 +33,7 @@ def channel_scene(dx=0.01, depth_cells=10, length_cells=30, width_cells=4, froud
     if damping:
         lam = 2 * math.pi * U**2 / G
         damp = DampingZone(L - max(lam, 8 * dx), L, 3 * G / U, True, H, 1000.0, c0, G)
-    ch = OpenChannel(0.0, L, 0.0, H, 0.0, W, RampedStream(U, ramp_time), out_len, damp)
+    ch = OpenChannel(0.0, L, 0.0, H, 0.0, W, RampedStream(U, ramp_time), out_len, damp, outflow_mode)
     pair = [Continuity()] + ([AntuonoDensityDiffusion(0.1)] if diffusion else []) + [PressureGradient(),
                                                                                       ArtificialViscosity(0.01)]
     return OpenChannelScene(name="channel", fluid=fluid, kernel=kernel, h=h, dx=dx, eos=LinearEOS(c0, 1000.0),
