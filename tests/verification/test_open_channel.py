@@ -3,7 +3,10 @@
 config/cases/open_channel_ci.yaml: depth 10 dx, Fn = 0.8, 24 dx long, 3 layers in y,
 start-up ramp of half a flow-through, then 2 flow-throughs measured after a quarter
 flow-through of settling.  The thresholds are the issue's; the full-resolution
-run is validation/open_channel/run.py (numbers in docs/validation.md).
+run is validation/open_channel/run.py (numbers in docs/validation.md).  Both outflow
+modes must meet them: the case's default (hydrostatic, behind its damping zone) and the
+free outflow (the crossing fluid's state extrapolated), which must not disturb a flow
+that the hydrostatic buffer matches exactly.
 """
 from pathlib import Path
 
@@ -18,12 +21,13 @@ from solver.open_boundaries import OpenChannelSimulation
 CASE = Path(__file__).resolve().parents[2] / "config" / "cases" / "open_channel_ci.yaml"
 
 
-@pytest.fixture(scope="module")
-def channel_run():
+@pytest.fixture(scope="module", params=["hydrostatic", "free"])
+def channel_run(request):
     threads = numba.get_num_threads()
     numba.set_num_threads(1)  # a few hundred rows per parallel region: thread wake-ups cost more than the work
     try:
-        cfg = load_scene(CASE)
+        cfg = load_scene(CASE, overrides={"open_boundaries.outflow.mode": request.param})
+        assert cfg.open_boundaries.outflow_mode == request.param
         scene = build_scene(cfg)
         ch = scene.channel
         flow_through = (ch.x_out - ch.x_in) / ch.stream.U

@@ -7,6 +7,8 @@ Usage (from the repository root), after runs of config/cases/break1.yaml / break
         --out results/break/report
 
 writes ``table1.csv`` and ``table1.md`` (the seed's Table I beside ours, with the scale run),
+``balance.md`` (per run: outflow mode, fluid count at t = 0 and at the end, mass fluxes in and out
+as least-squares slopes of the cumulative masses of diagnostics.csv for t > 4 s, the outlet depth),
 ``metrics.json``, and per run ``<label>_cut.png`` (transversal cut at the section and time of the
 largest overturning, like seed Fig. 6) and ``<label>_elevation.png`` (free-surface elevation
 map at the last snapshot, t = 18 sqrt(H/g) for the full run time, like seed Fig. 7).
@@ -29,6 +31,7 @@ import numpy as np
 SEED_TABLE_I = {"Break1": {"H_pj": 0.5, "N_part": 4e6, "H_pj_over_dx": 12.5, "dx": 0.04},
                 "Break2": {"H_pj": 0.5, "N_part": 32e6, "H_pj_over_dx": 25.0, "dx": 0.02}}
 H, WALL_X = 1.0, (5.0, 25.0)
+T_BALANCE = 4.0  #: s; the mass balance is measured after the start-up (ramp 1 s, ~0.6 flow-through more)
 
 
 def read_snapshots(run):
@@ -71,6 +74,38 @@ def crest_height(x):
     return float(x[on, 2].max() - H) if on.any() else 0.0
 
 
+def mass_balance(run, t_from=T_BALANCE):
+    """Fluid count at the first and last diagnostics rows, and the mass fluxes in and out [kg/s]:
+    least-squares slopes of the cumulative masses over the rows with t > t_from."""
+    import csv
+
+    with open(Path(run) / "diagnostics.csv") as f:
+        rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))]
+    t = np.array([float(r["time"]) for r in rows])
+    sel = t > t_from
+    m_in = np.array([float(r["mass_in"]) for r in rows])
+    m_out = np.array([float(r["mass_out"]) for r in rows])
+    f_in, f_out = np.polyfit(t[sel], m_in[sel], 1)[0], np.polyfit(t[sel], m_out[sel], 1)[0]
+    return {"n_fluid_start": int(float(rows[0]["n_fluid"])), "n_fluid_end": int(float(rows[-1]["n_fluid"])),
+            "mass_flux_in_kg_s": float(f_in), "mass_flux_out_kg_s": float(f_out),
+            "mass_flux_out_over_in": float(f_out / f_in), "balance_from_s": t_from}
+
+
+def outlet_depth(snaps, dx, x_out=WALL_X[1], t_from=T_BALANCE):
+    """Time-mean over the snapshots with t > t_from of the mean, over the wet 1 dx columns in y of the
+    strip [x_out - 3 dx, x_out), of the column's highest particle z + dx/2 [m]."""
+    out = []
+    for t, x in snaps:
+        if t <= t_from:
+            continue
+        s = x[(x[:, 0] >= x_out - 3 * dx) & (x[:, 0] < x_out)]
+        if s.shape[0] == 0:
+            continue
+        col = np.floor(s[:, 1] / dx).astype(int)
+        out.append(np.mean([s[col == c, 2].max() + 0.5 * dx for c in np.unique(col)]))
+    return float(np.mean(out)) if out else float("nan")
+
+
 def analyse(label, run):
     rec = json.loads((Path(run) / "run.json").read_text())
     scene = rec["scene"]
@@ -83,7 +118,11 @@ def analyse(label, run):
     k = int(np.argmax([r["H_pj"] for r in rows])) if any(r["H_pj"] > 0 for r in rows) else \
         int(np.argmax([r["crest"] for r in rows]))
     n_max = max(r["n_fluid"] for r in rows)
+    ob = rec.get("scene_config", {}).get("open_boundaries") or {}
+    # runs made before outflow.mode existed had the hydrostatic buffer
+    mode = (ob.get("outflow") or {}).get("mode") or "hydrostatic"
     return {
+        "outflow_mode": mode, **mass_balance(run), "outlet_depth_m": outlet_depth(snaps, dx),
         "label": label, "run": str(run), "status": rec.get("status"), "dx": dx, "scale": rec.get("scene_config", {})
         .get("provenance", {}).get("scale"), "wall_time_s": rec.get("wall_time_s"), "steps": rec.get("steps"),
         "t_end": rows[-1]["time"], "N_part_max": n_max, "H_pj": max(r["H_pj"] for r in rows),
@@ -185,8 +224,16 @@ def main(argv=None):
                           for c in cols) + " |" for r in rows) + "\n"
     write_text_atomic(out / "table1.csv", csv)
     write_text_atomic(out / "table1.md", md)
+    bal = ["| run | outflow mode | fluid particles t = 0 -> end | mass flux in / out, t > 4 s [t/s] | out / in "
+           "| outlet depth, t > 4 s [m] |", "|---|---|---|---|---|---|"]
+    for r in results:
+        bal.append(f"| {r['label']} | {r['outflow_mode']} | {r['n_fluid_start']} -> {r['n_fluid_end']} | "
+                   f"{r['mass_flux_in_kg_s'] / 1e3:.1f} / {r['mass_flux_out_kg_s'] / 1e3:.1f} | "
+                   f"{r['mass_flux_out_over_in']:.3f} | {r['outlet_depth_m']:.2f} |")
+    write_text_atomic(out / "balance.md", "\n".join(bal) + "\n")
     write_json_atomic(out / "metrics.json", results)
     print(md)
+    print("\n".join(bal))
     return 0
 
 

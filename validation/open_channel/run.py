@@ -28,8 +28,10 @@ def main(argv=None):
     ap.add_argument("--scale", type=float, default=1.0)
     ap.add_argument("--case", default=str(SCENE))
     ap.add_argument("--t-end", type=float, default=None)
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="scene override, e.g. open_boundaries.outflow.mode=free (repeatable)")
     args = ap.parse_args(argv)
-    from shipwave.config import SceneError, load_scene
+    from shipwave.config import SceneError, load_scene, parse_override
     from shipwave.open_channel import UniformFlowProbe, acceptance
     from shipwave.scenes import build_scene
     from solver.io import write_json_atomic
@@ -38,8 +40,10 @@ def main(argv=None):
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     try:
-        cfg = load_scene(args.case, scale=args.scale,
-                         overrides=None if args.t_end is None else {"run.t_end": args.t_end})
+        overrides = dict(parse_override(o) for o in args.set)
+        if args.t_end is not None:
+            overrides["run.t_end"] = args.t_end
+        cfg = load_scene(args.case, scale=args.scale, overrides=overrides or None)
         scene = build_scene(cfg)
     except SceneError as exc:
         print(f"open_channel: {exc}", file=sys.stderr)
