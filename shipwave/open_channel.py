@@ -35,7 +35,7 @@ import math
 import numpy as np
 
 from solver import FluidParticles, concatenate, hydrostatic_block
-from solver.open_boundaries import DampingZone, OpenChannel, OpenChannelScene, RampedStream
+from solver.open_boundaries import DampingZone, LateralDampingZone, OpenChannel, OpenChannelScene, RampedStream
 from solver.terms import Gravity
 
 from .config import SceneError
@@ -116,8 +116,20 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
         sigma = 3.0 * g_abs / U if ob.sigma_max is None else float(ob.sigma_max)
         damping = DampingZone(x_out - L_d, x_out, sigma, ob.relax_density, z_bed + ob.depth, cfg.physics.rho0,
                               cfg.physics.c0, g_abs)
+    lateral = ()
+    if ob.lateral_width > 0.0:
+        n_sides = len(ob.lateral_sides)
+        if ob.lateral_width * n_sides >= y_hi - y_lo:
+            raise _error(cfg, "open_boundaries.damping.lateral_width",
+                         f"is {ob.lateral_width:g} m on {n_sides} side{'s' if n_sides > 1 else ''}, which covers the "
+                         f"channel's whole width {y_hi - y_lo:g} m: no undamped flow would remain",
+                         f"give less than {(y_hi - y_lo) / n_sides:g} m (or 0 for none)")
+        sigma_l = 3.0 * g_abs / U if ob.sigma_max is None else float(ob.sigma_max)
+        lateral = tuple(LateralDampingZone(y_lo if side == "min" else y_hi, side, ob.lateral_width, sigma_l,
+                                           ob.relax_density, z_bed + ob.depth, cfg.physics.rho0, cfg.physics.c0,
+                                           g_abs) for side in ob.lateral_sides)
     channel = OpenChannel(x_in, x_out, z_bed, ob.depth, y_lo, y_hi, RampedStream(U, ramp), out_len, damping,
-                          ob.outflow_mode)
+                          ob.outflow_mode, lateral)
     # the outflow buffer's initial still-water lattice; OpenChannelSimulation moves it into the buffer
     n_out = int(math.ceil(out_len / dx - 1e-9))
     first = int(scene.fluid.id.max()) + 1 if scene.fluid.n else 0

@@ -43,6 +43,7 @@ fluid:                             # required, >= 1 block, filled on a cubic lat
 #                                  #   damping zone, free without one
 #   damping: {length: null, sigma_max: null, relax_density: true}  # m (0 = none; null -> 2 pi U^2/g),
 #                                  #   1/s (null -> 3 g/U); see config/cases/open_channel.yaml
+#     # lateral_width: 0.0, lateral_sides: [min, max]   # m, strips along the side walls (0 = none)
 
 physics:                           # optional section
   rho0: 1000.0                     # reference density, kg/m^3, > 0; default 1000

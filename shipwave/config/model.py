@@ -160,6 +160,8 @@ class OpenBoundariesConfig:
     sigma_max: Any            # 1/s or None (3 g / U)
     relax_density: bool
     outflow_mode: str = "hydrostatic"  # hydrostatic | free (resolved: null -> by the damping zone)
+    lateral_width: float = 0.0         # m; 0 = no lateral damping strips
+    lateral_sides: tuple = ("min", "max")
 
     def to_dict(self) -> dict:
         return {"inflow": {"position": self.inflow_position, "velocity": self.velocity, "depth": self.depth,
@@ -167,7 +169,8 @@ class OpenBoundariesConfig:
                 "outflow": {"position": self.outflow_position, "length": self.outflow_length,
                             "mode": self.outflow_mode},
                 "damping": {"length": self.damping_length, "sigma_max": self.sigma_max,
-                            "relax_density": self.relax_density}}
+                            "relax_density": self.relax_density, "lateral_width": self.lateral_width,
+                            "lateral_sides": list(self.lateral_sides)}}
 
 
 @dataclass(frozen=True)

@@ -256,7 +256,7 @@ properties:
           (u - U) and (rho - rho_hydrostatic) by (1 - dt sigma_max xi^2)
           each step (method_notes §5.3).  Optional; default {} = every key's
           default.
-        x-fix: "give {length: L, sigma_max: S, relax_density: true}"
+        x-fix: "give {length: L, sigma_max: S, relax_density: true, lateral_width: W}"
         properties:
           length:
             type: [number, "null"]
@@ -275,6 +275,25 @@ properties:
             default: true
             description: "Also relax the density towards the hydrostatic still-water value. Default true."
             x-fix: "use true or false"
+          lateral_width:
+            type: number
+            minimum: 0
+            default: 0.0
+            description: >-
+              Width, m, >= 0, of damping strips along the side walls (domain y min
+              and y max) over the whole channel, with the same law across the strip
+              (xi = distance into the strip / width, 1 at the wall), the same
+              sigma_max and relax_density (method_notes §5.3-5.4: where the Kelvin
+              wedge, 19.47 deg, reaches the side wall).  Default 0: none.
+            x-fix: "give a width in metres smaller than the channel's half-width (0 for none)"
+          lateral_sides:
+            type: array
+            items: {enum: [min, max]}
+            minItems: 1
+            maxItems: 2
+            default: [min, max]
+            description: "Side walls that get a strip when lateral_width > 0: y min, y max or both (a ship run on its centre plane y min = 0 damps only max). Default [min, max]."
+            x-fix: "give [max], [min] or [min, max]"
   physics:
     type: object
     additionalProperties: false

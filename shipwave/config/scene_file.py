@@ -211,7 +211,9 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
         depth=float(ob["inflow"]["depth"]), ramp_time=ob["inflow"]["ramp_time"],
         outflow_position=float(ob["outflow"]["position"]), outflow_length=ob["outflow"]["length"],
         damping_length=ob["damping"]["length"], sigma_max=ob["damping"]["sigma_max"],
-        relax_density=bool(ob["damping"]["relax_density"]), outflow_mode=_outflow_mode(ob))
+        relax_density=bool(ob["damping"]["relax_density"]), outflow_mode=_outflow_mode(ob),
+        lateral_width=float(ob["damping"]["lateral_width"]),
+        lateral_sides=tuple(dict.fromkeys(ob["damping"]["lateral_sides"])))
     ph = d["physics"]
     c0_derived = ph["c0"] is None
     physics = Physics(rho0=float(ph["rho0"]), gravity=_v3(ph["gravity"]),

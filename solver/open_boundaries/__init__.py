@@ -11,7 +11,7 @@ channel use this package: :class:`OpenChannelScene` builds an
 from .buffers import InflowBuffer, OutflowBuffer, buffer_planes, hydrostatic_density
 from .channel import OpenBoundaries, OpenChannel, lattice_coordinates
 from .counts import GrowingArrays, IdAllocator, apply_count_changes
-from .damping import DampingZone
+from .damping import DampingZone, LateralDampingZone
 from .outflow import MODES as OUTFLOW_MODES, FreeOutflow, HydrostaticOutflow, make_outflow
 from .rhs import OpenRightHandSide
 from .scene import OpenChannelScene
@@ -19,6 +19,6 @@ from .simulation import BUFFER, OpenChannelSimulation
 from .stream import RampedStream
 
 __all__ = ["InflowBuffer", "OutflowBuffer", "buffer_planes", "hydrostatic_density", "OpenBoundaries", "OpenChannel",
-           "lattice_coordinates", "GrowingArrays", "IdAllocator", "apply_count_changes", "DampingZone",
+           "lattice_coordinates", "GrowingArrays", "IdAllocator", "apply_count_changes", "DampingZone", "LateralDampingZone",
            "OUTFLOW_MODES", "FreeOutflow", "HydrostaticOutflow", "make_outflow",
            "OpenRightHandSide", "OpenChannelScene", "BUFFER", "OpenChannelSimulation", "RampedStream"]

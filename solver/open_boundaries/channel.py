@@ -27,6 +27,7 @@ class OpenChannel:
     damping : the damping zone or None.
     outflow_mode : ``"hydrostatic"`` (the still-water state of the inflow depth, moving with U) or
         ``"free"`` (the crossing fluid's state extrapolated through mirrored nodes); :mod:`.outflow`.
+    lateral_damping : :class:`~.damping.LateralDampingZone` strips along the side walls (may be empty).
     """
 
     x_in: float
@@ -39,6 +40,7 @@ class OpenChannel:
     outflow_length: float = None
     damping: DampingZone = None
     outflow_mode: str = "hydrostatic"
+    lateral_damping: tuple = ()
 
     def __post_init__(self):
         if self.outflow_mode not in MODES:
@@ -92,6 +94,7 @@ class OpenBoundaries:
                                     gravity=gravity, stream=self.stream, radius=radius,
                                     kernel_value=None if kernel is None else kernel.value, h=h)
         self.damping = ch.damping
+        self.lateral_damping = tuple(ch.lateral_damping)
         self.time = 0.0
         self.totals = {k: 0 for k in self.COUNTERS}
         self.mass_in = 0.0  # kg entered the fluid through the inlet (buffer -> fluid)
@@ -166,10 +169,13 @@ class OpenBoundaries:
         return self.rho0 * np.asarray(gravity, float) / self.c0**2
 
     def damp(self, fluid, dt) -> int:
-        """The damping zone's relaxation for one step (after it), towards U at ``self.time``."""
-        if self.damping is None:
-            return 0
-        return self.damping.apply(fluid, dt, self.velocity())
+        """The damping zones' relaxation for one step (after it), towards U at ``self.time``: the zone
+        before the outlet, then the lateral strips; returns the particle count over the zones."""
+        U = self.velocity()
+        n = 0 if self.damping is None else self.damping.apply(fluid, dt, U)
+        for zone in self.lateral_damping:
+            n += zone.apply(fluid, dt, U)
+        return n
 
     def after_step(self, fluid) -> int:
         """The outflow buffer's update after a step at ``self.time`` (a free outflow extrapolates the

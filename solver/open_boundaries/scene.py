@@ -45,5 +45,7 @@ class OpenChannelScene(Scene):
             "U": ch.stream.U, "ramp_time": ch.stream.ramp_time, "outflow_mode": ch.outflow_mode,
             "damping": None if d is None else {"x_start": d.x_start, "x_end": d.x_end, "sigma_max": d.sigma_max,
                                                "relax_density": d.relax_density},
+            "lateral_damping": [{"side": z.side, "width": z.width, "sigma_max": z.sigma_max}
+                                for z in ch.lateral_damping],
         }
         return out
