@@ -8,7 +8,8 @@ Usage (from the repository root), after runs of config/cases/break1.yaml / break
 
 writes ``table1.csv`` and ``table1.md`` (the seed's Table I beside ours, with the scale run),
 ``balance.md`` (per run: outflow mode, fluid count at t = 0 and at the end, mass fluxes in and out
-as least-squares slopes of the cumulative masses of diagnostics.csv for t > 4 s, the outlet depth),
+as least-squares slopes of the cumulative masses of diagnostics.csv for t > 4 s, the outlet depth,
+and the mass flux through sections along the channel from the snapshots),
 ``metrics.json``, and per run ``<label>_cut.png`` (transversal cut at the section and time of the
 largest overturning, like seed Fig. 6) and ``<label>_elevation.png`` (free-surface elevation
 map at the last snapshot, t = 18 sqrt(H/g) for the full run time, like seed Fig. 7).
@@ -106,6 +107,29 @@ def outlet_depth(snaps, dx, x_out=WALL_X[1], t_from=T_BALANCE):
     return float(np.mean(out)) if out else float("nan")
 
 
+SECTIONS = (2.5, 7.5, 12.5, 17.5, 22.5, 24.5)  #: m, the x of the flux sections (slabs 1 m thick)
+
+
+def section_fluxes(run, dx, rho0=1000.0, t_from=T_BALANCE, sections=SECTIONS, slab=1.0):
+    """Time-mean over the snapshots with t > t_from of the mass flux through x = const [kg/s]:
+    sum over the fluid in a slab of rho0 dx^3 u_x / slab (the particle mass taken as rho0 dx^3,
+    within 0.3 % of the lattice masses; snapshots do not store masses)."""
+    import h5py
+
+    acc, n = np.zeros(len(sections)), 0
+    for f in sorted((Path(run) / "snapshots").glob("particles_*.h5")):
+        with h5py.File(f, "r") as h:
+            if float(h.attrs["time"]) <= t_from:
+                continue
+            k = h["kind"][:] == 0
+            x, u = h["position"][:][k], h["velocity"][:][k, 0]
+        for i, xc in enumerate(sections):
+            sel = np.abs(x[:, 0] - xc) < 0.5 * slab
+            acc[i] += rho0 * dx**3 * u[sel].sum() / slab
+        n += 1
+    return {f"{xc:g}": float(a / max(n, 1)) for xc, a in zip(sections, acc)}
+
+
 def analyse(label, run):
     rec = json.loads((Path(run) / "run.json").read_text())
     scene = rec["scene"]
@@ -123,6 +147,7 @@ def analyse(label, run):
     mode = (ob.get("outflow") or {}).get("mode") or "hydrostatic"
     return {
         "outflow_mode": mode, **mass_balance(run), "outlet_depth_m": outlet_depth(snaps, dx),
+        "section_flux_kg_s": section_fluxes(run, dx),
         "label": label, "run": str(run), "status": rec.get("status"), "dx": dx, "scale": rec.get("scene_config", {})
         .get("provenance", {}).get("scale"), "wall_time_s": rec.get("wall_time_s"), "steps": rec.get("steps"),
         "t_end": rows[-1]["time"], "N_part_max": n_max, "H_pj": max(r["H_pj"] for r in rows),
@@ -230,6 +255,11 @@ def main(argv=None):
         bal.append(f"| {r['label']} | {r['outflow_mode']} | {r['n_fluid_start']} -> {r['n_fluid_end']} | "
                    f"{r['mass_flux_in_kg_s'] / 1e3:.1f} / {r['mass_flux_out_kg_s'] / 1e3:.1f} | "
                    f"{r['mass_flux_out_over_in']:.3f} | {r['outlet_depth_m']:.2f} |")
+    bal += ["", "Mass flux through sections x = const, time mean over the snapshots with t > 4 s [t/s]:", "",
+            "| run | " + " | ".join(f"x = {xc:g} m" for xc in SECTIONS) + " |", "|---|" + "---|" * len(SECTIONS)]
+    for r in results:
+        bal.append(f"| {r['label']} | " + " | ".join(f"{r['section_flux_kg_s'][f'{xc:g}'] / 1e3:.1f}"
+                                                     for xc in SECTIONS) + " |")
     write_text_atomic(out / "balance.md", "\n".join(bal) + "\n")
     write_json_atomic(out / "metrics.json", results)
     print(md)
