@@ -19,6 +19,6 @@ from .simulation import BUFFER, OpenChannelSimulation
 from .stream import RampedStream
 
 __all__ = ["InflowBuffer", "OutflowBuffer", "buffer_planes", "hydrostatic_density", "OpenBoundaries", "OpenChannel",
-           "lattice_coordinates", "GrowingArrays", "IdAllocator", "apply_count_changes", "DampingZone", "LateralDampingZone",
-           "OUTFLOW_MODES", "FreeOutflow", "HydrostaticOutflow", "make_outflow",
+           "lattice_coordinates", "GrowingArrays", "IdAllocator", "apply_count_changes", "DampingZone",
+           "LateralDampingZone", "OUTFLOW_MODES", "FreeOutflow", "HydrostaticOutflow", "make_outflow",
            "OpenRightHandSide", "OpenChannelScene", "BUFFER", "OpenChannelSimulation", "RampedStream"]

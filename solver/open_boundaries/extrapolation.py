@@ -22,8 +22,8 @@ are carried to zeroth order.  Velocity and the reduced density are thus extrapol
 zero normal gradient; :math:`\mathbf G\cdot(\mathbf r_b-\mathbf r_m)` vanishes for
 gravity normal to the outlet's normal and is kept for a tilted gravity.
 
-A node with no fluid neighbour (a buffer particle whose mirror is in the air) keeps its
-previous state (``kept`` counts them).  Tafuni et al. use a first-order (Liu-Liu)
+A node with no fluid neighbour is flagged (``orphan[b] = 1``) and its state left unchanged;
+:class:`~.outflow.FreeOutflow` deletes such rows at the next rebuild.  Tafuni et al. use a first-order (Liu-Liu)
 correction with a determinant threshold; the hydrostatic reduction here is exact for the
 dominant, vertical, gradient at no cost and needs no matrix inversion.
 """
@@ -37,11 +37,12 @@ def make_mirror_extrapolation(kernel_value):
     """The extrapolation loop for a kernel's ``value(r2, inv_h)`` (one compiled loop per kernel)."""
 
     @njit(parallel=True, fastmath=True)
-    def extrapolate(x_b, x_m, x_src, v_src, rho_src, V_src, nbr, cnt, inv_h, r2max, G, v_out, rho_out):
-        """Write the mirrored state of each node ``x_m[b]`` into ``v_out[b]``, ``rho_out[b]``
-        (left unchanged where no source is within the support); returns that count."""
+    def extrapolate(x_b, x_m, x_src, v_src, rho_src, V_src, nbr, cnt, inv_h, r2max, G, v_out, rho_out, orphan):
+        """Write the mirrored state of each node ``x_m[b]`` into ``v_out[b]``, ``rho_out[b]``; where no
+        source is within the support they are left unchanged and ``orphan[b] = 1``; returns that count."""
         kept = 0
         for b in prange(x_m.shape[0]):
+            orphan[b] = 0
             xm0 = x_m[b, 0]
             xm1 = x_m[b, 1]
             xm2 = x_m[b, 2]
@@ -70,6 +71,7 @@ def make_mirror_extrapolation(kernel_value):
                 rho_out[b] = r * inv + (G[0] * (x_b[b, 0] - xm0) + G[1] * (x_b[b, 1] - xm1)
                                         + G[2] * (x_b[b, 2] - xm2))
             else:
+                orphan[b] = 1
                 kept += 1
         return kept
 

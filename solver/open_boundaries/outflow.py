@@ -34,7 +34,10 @@ scene's ``open_boundaries.outflow.mode`` picks the class; the other one's code n
   extrapolated after each step and held over the RK stages of the next (positions advance
   with it); between crossing and the first extrapolation a particle carries its own crossing
   state.  :math:`u_{b,x}` is clamped at 0: the outlet lets fluid out, a reversed flow there
-  holds the buffer still rather than pushing imposed particles into the fluid.
+  holds the buffer still rather than pushing imposed particles into the fluid.  A row whose
+  mirror node has no fluid within the support has no fluid to continue (the initial fill
+  behind a wall that ends at the outlet, a detached splash): it keeps its state until the
+  next rebuild and is deleted there (its mass left the fluid when it crossed the outlet).
 
   Why this one (rather than velocity frozen at crossing with a hydrostatic pressure from a
   measured level): freezing fails at start-up (the fluid crosses at rest during the ramp and
@@ -106,7 +109,8 @@ class FreeOutflow:
         self.m = np.zeros(0)
         self.id = np.zeros(0, dtype=np.int64)
         self.t0 = 0.0
-        self.kept = 0  # nodes without fluid neighbours at the last extrapolation
+        self.orphan = np.zeros(0, dtype=np.int8)  # 1: no fluid within the support of the mirror node
+        self.kept = 0  # orphans at the last extrapolation
 
     @property
     def n(self) -> int:
@@ -127,17 +131,19 @@ class FreeOutflow:
         self.rho = np.concatenate((self.rho, np.asarray(rho, float)))
         self.m = np.concatenate((self.m, np.asarray(m, float)))
         self.id = np.concatenate((self.id, np.asarray(ids, np.int64)))
+        self.orphan = np.concatenate((self.orphan, np.zeros(v.shape[0], dtype=np.int8)))
 
     def expire(self, t: float) -> tuple:
-        """Delete the particles past ``x_out + length`` at time ``t``; returns (count, mass [kg])."""
+        """Delete the particles past ``x_out + length`` at time ``t`` and the orphans of the last
+        extrapolation; returns (count, mass [kg])."""
         self._move_to(t)
-        mask = self.x0[:, 0] > self.x_out + self.length
+        mask = (self.x0[:, 0] > self.x_out + self.length) | (self.orphan == 1)
         k = int(mask.sum())
         mass = float(self.m[mask].sum())
         if k:
             keep = ~mask
-            self.x0, self.v, self.rho, self.m, self.id = (self.x0[keep], self.v[keep], self.rho[keep],
-                                                          self.m[keep], self.id[keep])
+            self.x0, self.v, self.rho, self.m, self.id, self.orphan = (
+                self.x0[keep], self.v[keep], self.rho[keep], self.m[keep], self.id[keep], self.orphan[keep])
         return k, mass
 
     def state(self, t: float):
@@ -146,7 +152,8 @@ class FreeOutflow:
 
     def after_step(self, fluid, t: float) -> int:
         """Advance the rows to ``t`` [s] and extrapolate the fluid's state into them; returns the
-        number of rows whose mirror node had no fluid neighbour (they keep their state)."""
+        number of rows whose mirror node had no fluid neighbour (they keep their state and are
+        deleted at the next :meth:`expire`)."""
         self._move_to(t)
         if self.n == 0:
             self.kept = 0
@@ -157,6 +164,7 @@ class FreeOutflow:
         near = fluid.x[:, 0] >= self.x_out - self.length - self.radius
         xs = np.ascontiguousarray(fluid.x[near])
         if xs.shape[0] == 0:
+            self.orphan[:] = 1
             self.kept = self.n
             return self.n
         vs = np.ascontiguousarray(fluid.v[near])
@@ -165,7 +173,7 @@ class FreeOutflow:
         table = build_table(x_m, xs, self.radius)
         v_new, rho_new = self.v.copy(), self.rho.copy()
         self.kept = int(self._extrapolate(self.x0, x_m, xs, vs, rs, Vs, table.index, table.count, self.inv_h,
-                                          self.radius * self.radius, self.G, v_new, rho_new))
+                                          self.radius * self.radius, self.G, v_new, rho_new, self.orphan))
         np.maximum(v_new[:, 0], 0.0, out=v_new[:, 0])
         self.v, self.rho = v_new, rho_new
         return self.kept

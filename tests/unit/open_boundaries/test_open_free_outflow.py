@@ -129,13 +129,19 @@ def test_a_linear_velocity_is_extrapolated_with_zero_normal_gradient():
     assert np.all(np.abs(out.v[inner, 0] - _linear_velocity(xb[inner])[:, 0]) > 1e-3)
 
 
-def test_nodes_in_the_air_keep_their_state_and_reversed_flow_is_held():
+def test_orphans_keep_their_state_until_deleted_and_reversed_flow_is_held():
     fluid = _fluid(lambda x: np.tile([-0.2, 0.0, 0.0], (x.shape[0], 1)))
-    xb = np.array([[X_OUT + 0.5 * DX, 0.055, 0.055], [X_OUT + 0.5 * DX, 0.055, ETA + 2 * R]])
+    xb = np.array([[X_OUT + 0.5 * DX, 0.055, 0.055], [X_OUT + 0.5 * DX, 0.055, ETA + 2 * R],
+                   [X_OUT + 0.5 * DX, 0.055, ETA - 0.5 * DX + 0.9 * R]])  # mirror within reach of the top layer
     out = _free(xb, v0=0.3)
     assert out.after_step(fluid, 0.0) == 1
     assert out.v[0, 0] == 0.0  # the outlet lets fluid out only
     assert out.v[1, 0] == 0.3 and out.rho[1] == RHO0  # no fluid within the support: kept
+    assert out.orphan.tolist() == [0, 1, 0]
+    x_before, _ = out.state(0.0)
+    k, mass = out.expire(0.0)  # the next rebuild deletes the orphan, nothing else
+    assert (k, mass) == (1, pytest.approx(RHO0 * DX**3)) and out.id.tolist() == [0, 2]
+    np.testing.assert_array_equal(out.state(0.0)[0], x_before[[0, 2]])
 
 
 def test_rows_move_with_their_own_velocity_and_expire_past_the_buffer():
