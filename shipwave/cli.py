@@ -94,6 +94,9 @@ def run_scene(cfg, out, quiet=False):
                   "scene without mpiexec (one process, threads with --threads).", file=sys.stderr)
             raise SystemExit(2)
         from solver.open_boundaries import OpenChannelSimulation as Simulation  # noqa: N806
+    extra = {"scene_file": str(cfg.source), "scene_config": cfg.to_dict()}
+    if cfg.relaxation is not None:  # damped settling at rest before t = 0 (under MPI: on every rank alike)
+        scene, extra["relaxation"] = _relax(scene, cfg, quiet)
     sim = Simulation(
         scene,
         t_end=cfg.run.t_end,
@@ -101,7 +104,7 @@ def run_scene(cfg, out, quiet=False):
         snapshot_interval=cfg.run.snapshot_interval,
         diagnostics_interval=cfg.run.diagnostics_interval,
         progress_interval_s=0 if quiet else cfg.run.progress_interval_s,
-        extra_record={"scene_file": str(cfg.source), "scene_config": cfg.to_dict()},
+        extra_record=extra,
     )
     if not quiet:
         print(f"shipwave: {cfg.name}: {scene.fluid.n} fluid particles, dx = {scene.dx:g} m, "
@@ -117,6 +120,29 @@ def run_scene(cfg, out, quiet=False):
     if probes is not None and getattr(sim, "root", True):  # under mpiexec only rank 0 holds the samples
         probes.finish()
     return rec
+
+
+def _relax(scene, cfg, quiet):
+    """The scene with its particles relaxed at rest (``relaxation:``; solver.relaxation)."""
+    from solver import BlowUpError
+    from solver.relaxation import relax
+
+    rx = cfg.relaxation
+    tau = rx.damping_time if rx.damping_time is not None else 10.0 * scene.h / scene.eos.c0
+    if not quiet:
+        print(f"shipwave: {cfg.name}: relaxing the initial particles at rest for {rx.duration:g} s "
+              f"(velocity damping time {tau:.3g} s)", flush=True)
+    try:
+        scene, record = relax(scene, rx.duration, tau)
+    except BlowUpError as exc:
+        print(f"shipwave: {cfg.source}: the relaxation before t = 0 (key 'relaxation') failed: {exc} "
+              "Nothing was written.", file=sys.stderr)
+        raise SystemExit(3)
+    if not quiet:
+        print(f"shipwave: relaxed in {record['steps']} steps ({record['wall_time_s']:.1f} s): particles moved "
+              f"up to {record['max_shift_over_dx']:.3f} dx, kinetic energy {record['kinetic_energy_peak_J']:.3g} J "
+              f"(peak) -> {record['kinetic_energy_end_J']:.3g} J", flush=True)
+    return scene, record
 
 
 def _check_out(out):

@@ -23,9 +23,19 @@ def semantic_problems(d: dict, scale: float) -> list[Problem]:
     probs += _wall_problems(d)
     probs += _fluid_problems(d, scale)
     probs += _body_problems(d)
+    probs += _relaxation_problems(d)
     if not probs:  # c0 derivation needs sane fluid blocks
         probs += _c0_problems(d)
     return probs
+
+
+def _relaxation_problems(d: dict) -> list[Problem]:
+    # an open channel's buffers move with the stream from t = 0; relaxing them at rest is not built
+    if d.get("relaxation") is not None and d.get("open_boundaries") is not None:
+        return [Problem(("relaxation",),
+                        "is not available with open_boundaries (the inflow buffer is not relaxed at rest)",
+                        "remove relaxation: from this scene, or the open_boundaries: section")]
+    return []
 
 
 def _tol(d: dict) -> float:

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 __all__ = ["Vec3", "AXES", "Domain", "Wall", "FluidBlock", "Physics", "Numerics",
-           "RunSettings", "SceneConfig", "OpenBoundariesConfig"]
+           "RunSettings", "SceneConfig", "OpenBoundariesConfig", "Relaxation"]
 
 Vec3 = tuple[float, float, float]
 AXES = ("x", "y", "z")
@@ -125,7 +125,7 @@ class Numerics:
     alpha: float
     neighbour_skin: float   # fraction of the kernel support radius
     density_bound: float    # max |rho-rho0|/rho0
-    body_pressure_form: str = "symmetric"  # 'symmetric' | 'difference' (next to bodies)
+    body_pressure_form: str = "symmetric"  # "symmetric" | "difference" | "corrected" (next to bodies)
 
     @property
     def h(self) -> float:
@@ -174,6 +174,16 @@ class OpenBoundariesConfig:
 
 
 @dataclass(frozen=True)
+class Relaxation:
+    """Damped relaxation at rest before t = 0 (``relaxation:``; solver.relaxation)."""
+    duration: float          # s
+    damping_time: Any        # s, or None (10 h/c0)
+
+    def to_dict(self) -> dict:
+        return {"duration": self.duration, "damping_time": self.damping_time}
+
+
+@dataclass(frozen=True)
 class SceneConfig:
     name: str
     description: str
@@ -187,6 +197,7 @@ class SceneConfig:
     bodies: tuple = ()           # Body, ...
     probes: tuple = ()           # Probe, ...
     open_boundaries: Any = None  # OpenBoundariesConfig or None (closed scene)
+    relaxation: Any = None       # Relaxation or None (start from the lattice)
     scale: float = 1.0           # dx multiplier that was applied
     overrides: tuple[tuple[str, Any], ...] = field(default=(), compare=False, hash=False)
 
@@ -213,6 +224,8 @@ class SceneConfig:
         }
         if self.open_boundaries is not None:
             out["open_boundaries"] = self.open_boundaries.to_dict()
+        if self.relaxation is not None:
+            out["relaxation"] = self.relaxation.to_dict()
         if provenance:
             out["provenance"] = {
                 "source": str(self.source),

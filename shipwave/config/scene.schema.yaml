@@ -294,6 +294,39 @@ properties:
             default: [min, max]
             description: "Side walls that get a strip when lateral_width > 0: y min, y max or both (a ship run on its centre plane y min = 0 damps only max). Default [min, max]."
             x-fix: "give [max], [min] or [min, max]"
+  relaxation:
+    type: [object, "null"]
+    default: null
+    additionalProperties: false
+    required: [duration]
+    description: >-
+      Damped relaxation of the initial particles at rest before t = 0
+      (method_notes §4.4 item 2): every term and boundary of the scene on,
+      the velocities multiplied by exp(-dt/damping_time) after each step, for
+      `duration` seconds; the relaxed particles are the run's initial state
+      (run.json records the relaxation).  Use it for boundary-integral walls,
+      whose lattice start is not an equilibrium and rings the water column's
+      acoustic mode.  Not available with open_boundaries.  Optional; default
+      null (start from the lattice).
+    x-fix: "give {duration: T, damping_time: TAU} in seconds"
+    examples: [{duration: 0.5}]
+    properties:
+      duration:
+        type: number
+        exclusiveMinimum: 0
+        description: "Relaxation time before t = 0, s, > 0. Required."
+        x-fix: "give the relaxation time in seconds, > 0"
+        examples: [0.5]
+      damping_time:
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
+        description: >-
+          Velocity damping time tau, s, > 0 (u <- u exp(-dt/tau) each step).
+          Default null = 10 h/c0 (about 7 steps at CFL 1.5: overdamps the
+          acoustic modes of a column a few tens of h deep).
+        x-fix: "give tau in seconds, > 0 (e.g. 10 h/c0), or null for the default"
+        examples: [0.015]
   physics:
     type: object
     additionalProperties: false
@@ -414,7 +447,7 @@ properties:
         x-fix: "give a fraction in (0, 1]"
         examples: [0.2]
       body_pressure_form:
-        enum: [symmetric, difference]
+        enum: [symmetric, difference, corrected]
         default: symmetric
         description: >-
           Pressure gradient next to bodies: symmetric ((p_j + p_i), the seed's
@@ -422,9 +455,13 @@ properties:
           rest on a lattice, method_notes §4.4, but the particles settle and it
           survives impacts) or difference ((p_j - p_i), 13x smaller force at
           rest but no restoring force on the wall layer: it drifts in still water
-          and blew up at the SPHERIC Test 2 impact; docs/validation.md).  Default
+          and blew up at the SPHERIC Test 2 impact; docs/validation.md) or
+          corrected (the first-order consistent (p_j - p_i) gradient M^-1 [...]:
+          exact for a linear pressure, so hydrostatics next to a body is an
+          equilibrium; it removes the steady circulation the two others drive
+          around a submerged body; solver/rhs/force_pass_walls.py).  Default
           symmetric.
-        x-fix: "use symmetric or difference"
+        x-fix: "use symmetric, difference or corrected"
         examples: [symmetric]
   run:
     type: object

@@ -19,7 +19,7 @@ import yaml
 
 from .checks import derive_c0, scene_warnings, semantic_problems
 from .errors import Problem, SceneError, a_type_name, join_path, show
-from .model import (AXES, Body, Domain, FluidBlock, Probe, Numerics, OpenBoundariesConfig, Physics,
+from .model import (AXES, Body, Domain, FluidBlock, Probe, Numerics, OpenBoundariesConfig, Physics, Relaxation,
                     RunSettings, SceneConfig, Wall)
 from .schema import fill_defaults, schema_problems
 from .yaml_io import _SceneLoader, read_scene_yaml
@@ -214,6 +214,10 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
         relax_density=bool(ob["damping"]["relax_density"]), outflow_mode=_outflow_mode(ob),
         lateral_width=float(ob["damping"]["lateral_width"]),
         lateral_sides=tuple(dict.fromkeys(ob["damping"]["lateral_sides"])))
+    rx = d.get("relaxation")
+    relaxation = None if rx is None else Relaxation(
+        duration=float(rx["duration"]),
+        damping_time=None if rx["damping_time"] is None else float(rx["damping_time"]))
     ph = d["physics"]
     c0_derived = ph["c0"] is None
     physics = Physics(rho0=float(ph["rho0"]), gravity=_v3(ph["gravity"]),
@@ -232,7 +236,7 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
     return SceneConfig(name=d["name"], description=d["description"], domain=dom, walls=walls,
                        fluid=fluid, physics=physics, numerics=numerics, run=settings,
                        source=source, scale=scale, overrides=applied, bodies=bodies, probes=probes,
-                       open_boundaries=open_boundaries)
+                       open_boundaries=open_boundaries, relaxation=relaxation)
 
 
 def _outflow_mode(ob: dict) -> str:

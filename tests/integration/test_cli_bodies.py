@@ -8,6 +8,7 @@ the top plane, at 0.50 m.
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from solver.diagnostics import COLUMNS
 from solver.io import read_diagnostics
@@ -34,3 +35,19 @@ def test_run_with_a_body_writes_forces_and_probes(tmp_path, helpers):
     assert np.all(np.abs(p["H4_height_m"] - 0.50) < 0.01)  # still column under the reservoir gauge
     assert np.all(np.isnan(p["H1_height_m"]))  # dry gauge behind the box: no surface in the column
     assert np.all(p["P1_pressure_Pa"] == 0.0)
+
+
+def test_run_with_relaxation_records_it_and_starts_at_rest(tmp_path, helpers):
+    import json
+
+    out = tmp_path / "relaxed"
+    scene = ROOT / "config" / "cases" / "hydrostatic_box.yaml"
+    res = helpers.run_cli(["run", scene, "--out", out, "--scale", "2", "--t-end", "0.02", "--quiet",
+                           "--set", "relaxation={duration: 0.1}", "--set", "run.snapshot_interval=0.02"], out)
+    assert res.code == 0, res.stderr
+    rec = json.loads((out / "run.json").read_text())
+    r = rec["relaxation"]
+    assert r["duration_s"] == 0.1 and r["steps"] > 5 and r["kinetic_energy_end_J"] < r["kinetic_energy_peak_J"]
+    assert rec["scene_config"]["relaxation"] == {"duration": 0.1, "damping_time": None}
+    d = read_diagnostics(out / "diagnostics.csv")
+    assert d["time"][0] == 0.0 and d["kinetic_energy"][0] == pytest.approx(r["kinetic_energy_end_J"], rel=1e-9)

@@ -50,3 +50,40 @@ def test_missing_hull_file_is_a_scene_error_naming_the_body(tmp_path):
     with pytest.raises(SceneError) as err:
         build_scene(cfg)
     assert "bodies[0].file" in str(err.value) and "nothere.h5" in str(err.value)
+
+
+def test_relaxation_parses_round_trips_and_defaults_its_damping_time(tmp_path):
+    d = _with_body({"name": "cube", "box": {"min": [0.05, 0.02, 0.02], "max": [0.1, 0.07, 0.07]}},
+                   relaxation={"duration": 0.3})
+    cfg = load_scene(write_scene(tmp_path, d))
+    assert cfg.relaxation.duration == 0.3 and cfg.relaxation.damping_time is None
+    again = load_scene(write_scene(tmp_path, cfg.to_dict(provenance=False), "again.yaml"))
+    assert again.relaxation == cfg.relaxation
+    assert load_scene(write_scene(tmp_path, base_scene(), "plain.yaml")).relaxation is None
+
+
+@pytest.mark.parametrize("relaxation, key, words", [
+    ({"duration": 0}, "relaxation.duration", "> 0"),
+    ({"duration": 0.1, "damping_time": -1}, "relaxation.damping_time", "> 0"),
+    ({"damping_time": 0.01}, "relaxation.duration", "required"),
+    ({"duration": 0.1, "tau": 0.01}, "relaxation.tau", "damping_time"),
+])
+def test_bad_relaxation_names_the_key(tmp_path, relaxation, key, words):
+    with pytest.raises(SceneError) as err:
+        load_scene(write_scene(tmp_path, {**base_scene(), "relaxation": relaxation}))
+    assert f"key '{key}'" in str(err.value) and words in str(err.value)
+
+
+def test_corrected_pressure_form_is_accepted(tmp_path):
+    d = base_scene()
+    d["numerics"] = {**d["numerics"], "body_pressure_form": "corrected"}
+    assert load_scene(write_scene(tmp_path, d)).numerics.body_pressure_form == "corrected"
+
+
+def test_relaxation_is_refused_with_open_boundaries():
+    from pathlib import Path
+
+    scene = Path(__file__).resolve().parents[3] / "config" / "cases" / "open_channel.yaml"
+    with pytest.raises(SceneError) as err:
+        load_scene(scene, overrides={"relaxation": {"duration": 0.1}})
+    assert "key 'relaxation'" in str(err.value) and "open_boundaries" in str(err.value)
