@@ -28,8 +28,7 @@ class Scene:
     pair_terms, body_terms : term objects of :mod:`solver.terms`.
     walls : planar mirror walls, or None.
     bodies : surface elements of the fixed bodies (boundary-integral walls), or None.
-    body_pressure_form : "symmetric" (p_j + p_i), "difference" (p_j - p_i) or "corrected" (first-order
-        consistent, solver.rhs.force_pass_walls) next to bodies.
+    body_pressure_form : "symmetric" (p_j + p_i) or "difference" (p_j - p_i) next to bodies.
     gravity : acceleration vector [m/s^2] (for energies and ghosts).
     domain_lo, domain_hi : the box particles may not leave [m].
     cfl : acoustic CFL number on h.

@@ -45,6 +45,9 @@ fluid:                             # required, >= 1 block, filled on a cubic lat
 #                                  #   1/s (null -> 3 g/U); see config/cases/open_channel.yaml
 #     # lateral_width: 0.0, lateral_sides: [min, max]   # m, strips along the side walls (0 = none)
 
+# relaxation: null                 # optional, default null: damped settling at rest before t = 0 (bodies)
+#   duration: 0.5                  #   s, > 0: every term on, u <- u exp(-dt/damping_time) after each step
+#   damping_time: null             #   s, > 0; null -> 10 h/c0; not with open_boundaries
 physics:                           # optional section
   rho0: 1000.0                     # reference density, kg/m^3, > 0; default 1000
   gravity: [0.0, 0.0, -9.81]       # m/s^2; default [0, 0, -9.81]

@@ -125,7 +125,7 @@ class Numerics:
     alpha: float
     neighbour_skin: float   # fraction of the kernel support radius
     density_bound: float    # max |rho-rho0|/rho0
-    body_pressure_form: str = "symmetric"  # "symmetric" | "difference" | "corrected" (next to bodies)
+    body_pressure_form: str = "symmetric"  # "symmetric" | "difference" (next to bodies)
 
     @property
     def h(self) -> float:

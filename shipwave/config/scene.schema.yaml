@@ -447,7 +447,7 @@ properties:
         x-fix: "give a fraction in (0, 1]"
         examples: [0.2]
       body_pressure_form:
-        enum: [symmetric, difference, corrected]
+        enum: [symmetric, difference]
         default: symmetric
         description: >-
           Pressure gradient next to bodies: symmetric ((p_j + p_i), the seed's
@@ -455,13 +455,9 @@ properties:
           rest on a lattice, method_notes §4.4, but the particles settle and it
           survives impacts) or difference ((p_j - p_i), 13x smaller force at
           rest but no restoring force on the wall layer: it drifts in still water
-          and blew up at the SPHERIC Test 2 impact; docs/validation.md) or
-          corrected (the first-order consistent (p_j - p_i) gradient M^-1 [...]:
-          exact for a linear pressure, so hydrostatics next to a body is an
-          equilibrium; it removes the steady circulation the two others drive
-          around a submerged body; solver/rhs/force_pass_walls.py).  Default
+          and blew up at the SPHERIC Test 2 impact; docs/validation.md).  Default
           symmetric.
-        x-fix: "use symmetric, difference or corrected"
+        x-fix: "use symmetric or difference"
         examples: [symmetric]
   run:
     type: object

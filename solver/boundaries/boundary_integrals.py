@@ -147,47 +147,6 @@ def make_element_sums(kernel):
     return element_sums
 
 
-#: pressure gradients next to bodies (solver.rhs.force_pass_walls)
-PRESSURE_FORMS = ("symmetric", "difference", "corrected")
-
-
-def make_element_moments(kernel):
-    r"""Inline function: the elements' first moment :math:`\mathbf E_i=\sum_s W_{is}S_s\,\mathbf n_s\otimes(\mathbf r_s-\mathbf r_i)`.
-
-    With the fluid's :math:`\mathbf B_i` it forms the matrix of the first-order consistent gradient
-    near a body (``pressure_form="corrected"``, :mod:`solver.rhs.force_pass_walls`); returned row by
-    row (E[a, b] = sum W S n_a r_b)."""
-    value = kernel.value
-
-    @njit(**JIT_INLINE)
-    def element_moments(xi, yi, zi, e0, e1, eidx, ec, en, earea, inv_h, r2max):
-        e00 = e01 = e02 = e10 = e11 = e12 = e20 = e21 = e22 = 0.0
-        for k in range(e0, e1):
-            s = eidx[k]
-            rx = ec[s, 0] - xi
-            ry = ec[s, 1] - yi
-            rz = ec[s, 2] - zi
-            r2 = rx * rx + ry * ry + rz * rz
-            if r2 >= r2max:
-                continue
-            ws = value(r2, inv_h) * earea[s]
-            wx = ws * en[s, 0]
-            wy = ws * en[s, 1]
-            wz = ws * en[s, 2]
-            e00 += wx * rx
-            e01 += wx * ry
-            e02 += wx * rz
-            e10 += wy * rx
-            e11 += wy * ry
-            e12 += wy * rz
-            e20 += wz * rx
-            e21 += wz * ry
-            e22 += wz * rz
-        return e00, e01, e02, e10, e11, e12, e20, e21, e22
-
-    return element_moments
-
-
 class BoundaryIntegralWalls:
     """Fixed bodies given by surface elements, imposed by boundary integrals.
 
@@ -204,15 +163,13 @@ class BoundaryIntegralWalls:
         Planar walls of the tank: elements within reach get mirror images.
     reach : float
         Search radius R + skin [m] of the neighbour tables.
-    pressure_form : "symmetric", "difference" or "corrected"
-        (p_j + p_i) form of the seed, the (p_j - p_i) fallback of method_notes §4.4, or the
-        first-order consistent (p_j - p_i) gradient (exact for a linear pressure: hydrostatics near
-        a body is an equilibrium); see :mod:`solver.rhs.force_pass_walls`.
+    pressure_form : "symmetric" or "difference"
+        (p_j + p_i) form of the seed, or the (p_j - p_i) fallback of method_notes §4.4.
     """
 
     def __init__(self, elements, kernel, h, gravity, mirror_walls=None, reach=None, pressure_form="symmetric"):
-        if pressure_form not in PRESSURE_FORMS:
-            raise ValueError(f"pressure_form must be one of {PRESSURE_FORMS}, not {pressure_form!r}")
+        if pressure_form not in ("symmetric", "difference"):
+            raise ValueError(f"pressure_form must be 'symmetric' or 'difference', not {pressure_form!r}")
         self.pressure_form = pressure_form
         self.kernel = kernel
         self.h = float(h)

@@ -191,7 +191,11 @@ class SurfaceElements:
         """These elements plus their images in the mirror walls (double/triple images at edges, corners).
 
         Elements lying on a mirror plane and facing it are dropped first: there
-        the body and its image form one solid without an inner face.
+        the body and its image form one solid without an inner face.  Elements
+        behind a mirror plane (outside the fluid's side) are dropped too: a hull
+        cut by a symmetry plane (the centre plane y = 0 of a half domain,
+        method_notes §4.6) is completed by the images of its fluid-side half,
+        so the far half would be counted twice.
         """
         if walls is None:
             return self
@@ -203,6 +207,7 @@ class SurfaceElements:
                 if has:
                     on_plane = np.abs(c[:, a] - pos) < 1e-9 * scale
                     keep &= ~(on_plane & (sign * nrm[:, a] > 0.99))
+                    keep &= sign * (c[:, a] - pos) <= 1e-9 * scale  # behind the plane: the image's part
         c, nrm, area, body = c[keep], nrm[keep], self.area[keep], self.body[keep]
         out_c, out_n, out_a, out_b = [c], [nrm], [area], [body]
         # per axis: no mirror, the min plane or the max plane if within reach; all combinations but identity

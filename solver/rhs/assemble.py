@@ -5,8 +5,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..neighbours import build_table
-from ..boundaries.boundary_integrals import make_element_moments, make_element_sums
-from ..terms import PressureGradient
+from ..boundaries.boundary_integrals import make_element_sums
 from .force_pass import fuse_bodies, fuse_pairs, make_force_pass
 from .force_pass_walls import make_force_pass_walls
 from .gradient_pass import make_gradient_pass
@@ -17,23 +16,17 @@ def _compiled(kernel, pair_key, body_key, walls_form=None):
     """Compile (once per process) the passes for a kernel and a tuple of (term class, offset).
 
     ``walls_form`` is None (no boundary-integral walls: the plain pass 2) or the
-    pressure form of the wall-aware pass ("symmetric", "difference" or "corrected")."""
+    pressure form of the wall-aware pass ("symmetric" or "difference")."""
     bodies = fuse_bodies([cls.make_body(off) for cls, off in body_key])
     grad_pass = make_gradient_pass(kernel.grad_factor)
     if walls_form is None:
         pairs = [cls.make_pair(off) for cls, off in pair_key]
         return grad_pass, make_force_pass(kernel.grad_factor, fuse_pairs(pairs), bodies)
+    renorm = fuse_pairs([cls.make_pair(off) for cls, off in pair_key if cls.shepard_renormalised])
     plain = fuse_pairs([cls.make_pair(off) for cls, off in pair_key if not cls.shepard_renormalised])
     sums = make_element_sums(kernel)
-    if walls_form != "corrected":
-        renorm = fuse_pairs([cls.make_pair(off) for cls, off in pair_key if cls.shepard_renormalised])
-        return grad_pass, make_force_pass_walls(kernel.grad_factor, renorm, plain, bodies, sums, walls_form)
-    # the corrected form replaces the pressure term next to bodies: it comes apart from the group
-    renorm = fuse_pairs([cls.make_pair(off) for cls, off in pair_key
-                         if cls.shepard_renormalised and cls is not PressureGradient])
-    pressure = fuse_pairs([cls.make_pair(off) for cls, off in pair_key if cls is PressureGradient])
-    return grad_pass, make_force_pass_walls(kernel.grad_factor, renorm, plain, bodies, sums, walls_form,
-                                            pair_pressure=pressure, element_moments=make_element_moments(kernel))
+    return grad_pass, make_force_pass_walls(kernel.grad_factor, renorm, plain, bodies, sums,
+                                            walls_form == "difference")
 
 
 class RightHandSide:

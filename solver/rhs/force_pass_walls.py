@@ -23,53 +23,18 @@ removes the spurious lattice force at depth.  It is blended in with
 :math:`\beta=\min(1,(1-\gamma_i)/0.05)` so that the force is continuous where the
 first element enters a particle's support.  Far from bodies (no element
 within reach) :math:`\gamma_i=1` and the pass is the plain pass 2.
-
-``form="corrected"`` replaces the pressure term of every particle with an element
-within reach by the first-order consistent gradient
-
-.. math::
-    \langle\nabla p\rangle_i = \mathbf M_i^{-1}\Big[\sum_j(p_j-p_i)\nabla_iW_{ij}V_j
-        - \sum_s(p_s-p_i)W_{is}S_s\mathbf n_s\Big],\qquad
-    \mathbf M_i = \sum_j\nabla_iW_{ij}\otimes(\mathbf r_j-\mathbf r_i)V_j
-        - \sum_sW_{is}S_s\mathbf n_s\otimes(\mathbf r_s-\mathbf r_i),
-
-:math:`d\mathbf u_i/dt = -\langle\nabla p\rangle_i/\rho_i+\ldots` (:math:`\mathbf M_i\to\gamma_i\mathbf I`
-in the continuum).  It is exact for a linear pressure field whatever the particle layout and the
-element quadrature, because :math:`p_s` is the hydrostatic extrapolation and both brackets use the same
-points: hydrostatics next to a body is then a discrete equilibrium.  The symmetric and difference forms
-are not: their first-moment mismatch in the layer :math:`d<3h` is a force proportional to
-:math:`\nabla p`, whose curl (∇p vertical, the mismatch normal to a side face) drives a steady
-circulation around a submerged body (measured in docs/validation.md).  The price: pairs inside that
-layer are no longer antisymmetric (the body exchanges momentum with the fluid anyway).  Where
-:math:`\mathbf M_i` is ill-conditioned (smallest eigenvalue of its symmetric part below
-:data:`LAMBDA_MIN_CORRECTED`, e.g. at the waterline) the symmetric form is kept.
 """
 from .._jit import njit, prange
 
 from ..boundaries.boundary_integrals import GAMMA_MIN
-from .linalg3 import mat3_solve, sym3_min_eigenvalue
 
 #: the difference form is blended in over 1 - gamma in [0, DIFFERENCE_BLEND] (gamma = 0.95 at d ~ 1.1 h)
 DIFFERENCE_BLEND = 0.05
 INV_BLEND = 1.0 / DIFFERENCE_BLEND
-#: the corrected form needs lambda_min((M + M^T)/2) above this (bulk ~1, flat free surface ~0.5)
-LAMBDA_MIN_CORRECTED = 0.2
 
 
-def make_force_pass_walls(grad_factor, pair_renorm, pair_plain, body, element_sums, form,
-                          pair_pressure=None, element_moments=None):
-    """Build the wall-aware pass-2 loop (one write per particle, no atomics).
-
-    ``form`` is "symmetric", "difference" or "corrected"; for "corrected", ``pair_renorm`` must not
-    contain the pressure term, which comes separately as ``pair_pressure`` (used where the correction
-    does not apply), with ``element_moments`` of :func:`make_element_moments`."""
-    difference_form = form == "difference"
-    corrected = form == "corrected"
-    if corrected and (pair_pressure is None or element_moments is None):
-        raise ValueError("the corrected form needs pair_pressure and element_moments")
-    if not corrected:
-        pair_pressure = pair_plain  # not called: the corrected branches compile away
-        element_moments = element_sums
+def make_force_pass_walls(grad_factor, pair_renorm, pair_plain, body, element_sums, difference_form):
+    """Build the wall-aware pass-2 loop (one write per particle, no atomics)."""
 
     @njit(parallel=True, fastmath=True)
     def force_pass(n_dest, x, v, rho, p, V, grad, nbr, cnt, inv_h, r2max, par, drho, acc, npairs,
@@ -84,12 +49,6 @@ def make_force_pass_walls(grad_factor, pair_renorm, pair_plain, body, element_su
             dr = fx = fy = fz = 0.0  # renormalised group
             dp = qx = qy = qz = 0.0  # plain group
             sx = sy = sz = 0.0  # sum grad W V (for the difference form)
-            e0 = estart[i]
-            e1 = estart[i + 1]
-            near = e1 > e0
-            hx = hy = hz = 0.0  # symmetric pressure sum (corrected form, kept for the fallback)
-            cx = cy = cz = 0.0  # sum (p_j - p_i) grad W V (corrected form)
-            b00 = b01 = b02 = b11 = b12 = b22 = 0.0  # B = sum grad W (x) (r_j - r_i) V (corrected form)
             n = 0
             for k in range(cnt[i]):
                 j = nbr[i, k]
@@ -115,57 +74,16 @@ def make_force_pass_walls(grad_factor, pair_renorm, pair_plain, body, element_su
                     sx += FV * rx
                     sy += FV * ry
                     sz += FV * rz
-                if corrected:
-                    c0, c1, c2, c3 = pair_pressure(j, rx, ry, rz, r2, FV, si, v, rho, p, grad, par)
-                    hx += c1
-                    hy += c2
-                    hz += c3
-                    if near:
-                        dpv = (p[j] - pi) * FV
-                        cx += dpv * rx
-                        cy += dpv * ry
-                        cz += dpv * rz
-                        b00 -= FV * rx * rx
-                        b01 -= FV * rx * ry
-                        b02 -= FV * rx * rz
-                        b11 -= FV * ry * ry
-                        b12 -= FV * ry * rz
-                        b22 -= FV * rz * rz
+            e0 = estart[i]
+            e1 = estart[i + 1]
             gam = 1.0
             if e1 > e0:
                 gam, gx, gy, gz, un, px, py, pz = element_sums(xi, yi, zi, si[0], si[1], si[2], e0, e1, eidx, ec,
                                                                en, et1, et2, ehalf, earea, ep, inv_h, r2max)
                 dr -= rhoi * un
-                if corrected:
-                    m00, m01, m02, m10, m11, m12, m20, m21, m22 = element_moments(
-                        xi, yi, zi, e0, e1, eidx, ec, en, earea, inv_h, r2max)
-                    m00 = b00 - m00
-                    m01 = b01 - m01
-                    m02 = b02 - m02
-                    m10 = b01 - m10
-                    m11 = b11 - m11
-                    m12 = b12 - m12
-                    m20 = b02 - m20
-                    m21 = b12 - m21
-                    m22 = b22 - m22
-                    lam = sym3_min_eigenvalue(m00, 0.5 * (m01 + m10), 0.5 * (m02 + m20), m11,
-                                              0.5 * (m12 + m21), m22)
-                    det, ax, ay, az = mat3_solve(m00, m01, m02, m10, m11, m12, m20, m21, m22,
-                                                 cx - (px - pi * gx), cy - (py - pi * gy), cz - (pz - pi * gz))
-                    if lam > LAMBDA_MIN_CORRECTED and det != 0.0:
-                        # f / gamma = -<grad p>: the pass divides the renormalised group by gamma
-                        g_c = max(gam, GAMMA_MIN)
-                        hx = -g_c * ax
-                        hy = -g_c * ay
-                        hz = -g_c * az
-                    else:
-                        hx += px + pi * gx
-                        hy += py + pi * gy
-                        hz += pz + pi * gz
-                else:
-                    fx += px + pi * gx
-                    fy += py + pi * gy
-                    fz += pz + pi * gz
+                fx += px + pi * gx
+                fy += py + pi * gy
+                fz += pz + pi * gz
                 if difference_form:
                     # blended in with 1 - gamma so that the force stays continuous where a particle's
                     # first element enters its support (gamma = 1 there)
@@ -173,10 +91,6 @@ def make_force_pass_walls(grad_factor, pair_renorm, pair_plain, body, element_su
                     fx += beta * (sx - gx)
                     fy += beta * (sy - gy)
                     fz += beta * (sz - gz)
-            if corrected:
-                fx += hx
-                fy += hy
-                fz += hz
             gamma[i] = gam
             inv_g = 1.0 / max(gam, GAMMA_MIN)
             b0, b1, b2 = body(i, x, v, par)

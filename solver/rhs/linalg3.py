@@ -43,20 +43,3 @@ def sym3_min_eigenvalue(a00, a01, a02, a11, a12, a22):
     phi = math.acos(r) / 3.0
     # eigenvalues q + 2p cos(phi + 2k pi/3); the smallest is k = 1
     return q + 2.0 * p * math.cos(phi + 2.0 * math.pi / 3.0)
-
-
-@njit(**JIT_INLINE)
-def mat3_solve(a00, a01, a02, a10, a11, a12, a20, a21, a22, b0, b1, b2):
-    """Solve the general 3x3 system A x = b by Cramer's rule; returns ``(det, x0, x1, x2)`` (det 0: x = 0)."""
-    c00 = a11 * a22 - a12 * a21
-    c01 = a12 * a20 - a10 * a22
-    c02 = a10 * a21 - a11 * a20
-    det = a00 * c00 + a01 * c01 + a02 * c02
-    if det == 0.0:
-        return 0.0, 0.0, 0.0, 0.0
-    inv = 1.0 / det
-    # x = adj(A) b / det, adj(A) = cofactor matrix transposed
-    x0 = (c00 * b0 + (a02 * a21 - a01 * a22) * b1 + (a01 * a12 - a02 * a11) * b2) * inv
-    x1 = (c01 * b0 + (a00 * a22 - a02 * a20) * b1 + (a02 * a10 - a00 * a12) * b2) * inv
-    x2 = (c02 * b0 + (a01 * a20 - a00 * a21) * b1 + (a00 * a11 - a01 * a10) * b2) * inv
-    return det, x0, x1, x2

@@ -74,12 +74,6 @@ def test_bad_relaxation_names_the_key(tmp_path, relaxation, key, words):
     assert f"key '{key}'" in str(err.value) and words in str(err.value)
 
 
-def test_corrected_pressure_form_is_accepted(tmp_path):
-    d = base_scene()
-    d["numerics"] = {**d["numerics"], "body_pressure_form": "corrected"}
-    assert load_scene(write_scene(tmp_path, d)).numerics.body_pressure_form == "corrected"
-
-
 def test_relaxation_is_refused_with_open_boundaries():
     from pathlib import Path
 

@@ -125,3 +125,23 @@ def test_winding_number_and_mirror_images():
     p = np.array([[0.4 + 0.5 * h, 0.3, 0.0 + 0.01]])
     g = shepard_factor(img, GAUSS, h, p)[0][0]
     assert g == pytest.approx(planar_gamma(GAUSS, 0.5)[0], abs=2e-3)
+
+
+def test_a_body_cut_by_a_symmetry_plane_equals_the_whole_body():
+    # half domain y >= 0.3 with a mirror plane through the box's centre: the elements behind the plane
+    # are dropped and the images of the fluid-side half complete the box; gamma and grad gamma of
+    # points on the fluid side equal those of the whole box without the plane
+    from solver.boundaries import MirrorWalls, WallPlane
+
+    h = 0.02
+    box = box_elements([0.2, 0.2, 0.1], [0.4, 0.4, 0.3], 0.01)
+    walls = MirrorWalls([WallPlane.of("y", "min", 0.3)], (0, 0, -9.81))
+    half = box.with_mirror_images(walls, 3 * h)
+    assert (half.body >= 0).sum() < box.n and (half.centroid[half.body >= 0, 1] >= 0.3 - 1e-12).all()
+    rng = np.random.default_rng(7)
+    pts = np.c_[rng.uniform(0.15, 0.45, 200), rng.uniform(0.3, 0.36, 200), rng.uniform(0.05, 0.35, 200)]
+    pts = pts[box.winding_number(pts) < 0.5]
+    g_whole, gr_whole = shepard_factor(box, GAUSS, h, pts)
+    g_half, gr_half = shepard_factor(half, GAUSS, h, pts)
+    assert np.abs(g_half - g_whole).max() < 1e-3  # the square-patch frames of the images differ slightly
+    assert np.abs(gr_half - gr_whole).max() < 1e-6 * np.abs(gr_whole).max() + 1e-9
