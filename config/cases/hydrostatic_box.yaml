@@ -2,7 +2,8 @@
 # method_notes §4.4 item 3): water depth H = 0.3 m in a 0.3 x 0.3 m tank with mirror walls, a 0.1 m cube
 # whose faces lie half a particle spacing from the lattice planes, centred at (0.15, 0.15, 0.11).
 # Exact solution: p = rho0 g (H - z), vertical force on the box = rho0 g V_box = 9.81 N.
-# Run to t sqrt(g/H) = 30 (t = 5.25 s).
+# Relaxed at rest for 0.5 s (t sqrt(g/H) = 2.9) before t = 0 (method_notes §4.4 item 2: the lattice start
+# is not an equilibrium next to the box); run to t sqrt(g/H) = 30 (t = 5.25 s).
 
 name: hydrostatic_box
 description: "Hydrostatic tank, H = 0.3 m, with a submerged 0.1 m cube"
@@ -24,6 +25,9 @@ fluid:
 bodies:
   - name: box
     box: {min: [0.1, 0.1, 0.06], max: [0.2, 0.2, 0.16]}
+
+relaxation:
+  duration: 0.5
 
 numerics:
   dx: 0.02
