@@ -42,7 +42,9 @@ def _hull(cfg, j, b, size):
         if b.kind == "file":
             from .hull import read_elements
 
-            return read_elements(b.param("path"))
+            hull = read_elements(b.param("path"))
+            _check_file_element_size(cfg, j, b, hull)
+            return hull
         from .hull import make_body
 
         pos = b.param("position", (0.0, 0.0, 0.0))
@@ -52,6 +54,27 @@ def _hull(cfg, j, b, size):
     except HullError as exc:
         raise SceneError(str(cfg.source), str(exc), "fix the body definition or the hull file",
                          key=f"bodies[{j}].{b.kind}") from None
+
+
+def _check_file_element_size(cfg, j, b, hull):
+    """A hull file meshed for a coarser run would silently degrade the wall terms: refuse it.
+
+    Limit: longest triangle edge <= h (as for ``element_size`` of a parametric hull; method_notes §4.3).
+    """
+    from .config import SceneError
+
+    h = cfg.numerics.h
+    edge = hull.attrs.get("element_size_max")
+    if edge is None or float(edge) <= h * (1 + 1e-9):
+        return
+    raise SceneError(
+        str(cfg.source),
+        f"the elements of {b.param('path')} have edges up to {float(edge):.4g} m, larger than h = {h:.4g} m of "
+        f"this run (dx = {cfg.numerics.dx:.4g} m after --scale {cfg.scale:g}); the wall terms lose accuracy "
+        "quickly above that (method_notes §4.3)",
+        f"mesh the body for this run: shipwave hull ... --scene {cfg.source} --scene-scale {cfg.scale:g} "
+        "--out FILE (element size 0.5 h), or run at a coarser --scale",
+        key=f"bodies[{j}].file")
 
 
 def remove_inside(fluid: FluidParticles, elements, dx: float) -> FluidParticles:

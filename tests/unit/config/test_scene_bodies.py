@@ -81,3 +81,21 @@ def test_relaxation_is_refused_with_open_boundaries():
     with pytest.raises(SceneError) as err:
         load_scene(scene, overrides={"relaxation": {"duration": 0.1}})
     assert "key 'relaxation'" in str(err.value) and "open_boundaries" in str(err.value)
+
+
+def test_a_hull_file_meshed_for_a_coarser_run_is_refused(tmp_path):
+    # elements with 0.05 m edges and a run with h = 1.33 dx = 0.0133 m: the wall terms would be wrong
+    # without a word; the translator refuses the file, naming the key, the sizes and the command that fixes it
+    from shipwave.hull import make_body, write_elements
+    from shipwave.scenes import build_scene
+
+    write_elements(tmp_path / "cube.h5", make_body("box", lo=(0.05, 0.02, 0.02), hi=(0.1, 0.07, 0.07),
+                                                   element_size=0.05, submerged=True, waterline=0.2))
+    cfg = load_scene(write_scene(tmp_path, _with_body({"name": "cube", "file": "cube.h5"})))
+    with pytest.raises(SceneError) as err:
+        build_scene(cfg)
+    msg = str(err.value)
+    assert "key 'bodies[0].file'" in msg and "larger than h = 0.0133 m" in msg and "--scene-scale" in msg
+    fine = load_scene(write_scene(tmp_path, _with_body({"name": "cube", "file": "cube.h5"}), "coarse.yaml"),
+                      scale=4.0)  # h = 0.0532 m: the same file is fine
+    assert build_scene(fine).bodies.n > 0
