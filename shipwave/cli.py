@@ -142,7 +142,18 @@ def _relax(scene, cfg, quiet):
         print(f"shipwave: relaxed in {record['steps']} steps ({record['wall_time_s']:.1f} s): particles moved "
               f"up to {record['max_shift_over_dx']:.3f} dx, kinetic energy {record['kinetic_energy_peak_J']:.3g} J "
               f"(peak) -> {record['kinetic_energy_end_J']:.3g} J", flush=True)
+    if record["max_shift_over_dx"] > RELAX_SHIFT_WARN:
+        # settling moves particles by a few hundredths of dx; more means the start was not at rest
+        print(f"shipwave: warning: {cfg.source}: the relaxation (key 'relaxation') moved particles by up to "
+              f"{record['max_shift_over_dx']:.2f} dx: the initial state was not near a balance of forces (a fluid "
+              "not at rest, or a body the layout does not fit), so the run starts from a changed state. Fix: "
+              "relax only still water, check the layout next to the bodies, or remove relaxation:.",
+              file=sys.stderr, flush=True)
     return scene, record
+
+
+#: largest particle shift during relaxation [dx] above which the run warns that the start was not at rest
+RELAX_SHIFT_WARN = 0.5
 
 
 def _check_out(out):

@@ -51,3 +51,14 @@ def test_run_with_relaxation_records_it_and_starts_at_rest(tmp_path, helpers):
     assert rec["scene_config"]["relaxation"] == {"duration": 0.1, "damping_time": None}
     d = read_diagnostics(out / "diagnostics.csv")
     assert d["time"][0] == 0.0 and d["kinetic_energy"][0] == pytest.approx(r["kinetic_energy_end_J"], rel=1e-9)
+
+
+def test_relaxing_a_fluid_that_is_not_at_rest_warns(tmp_path, helpers):
+    # a dam-break column is not a balance of forces: 0.3 s of damped relaxation lets it slump by
+    # more than half a spacing, and the run says so (and still runs, from the changed state)
+    out = tmp_path / "slumped"
+    res = helpers.run_cli(["run", ROOT / "config" / "cases" / "dam_break_quasi2d.yaml", "--out", out, "--scale", "4",
+                           "--t-end", "0.01", "--quiet", "--set", "relaxation={duration: 0.3}",
+                           "--set", "run.snapshot_interval=0.01"], out)
+    assert res.code == 0, res.stderr
+    assert "key 'relaxation'" in res.stderr and "not near a balance of forces" in res.stderr
