@@ -218,18 +218,26 @@ class BoundaryIntegralWalls:
     def enforce_no_penetration(self, x, v, d_min) -> int:
         """Safeguard after a step (method_notes §4.5): inside an element's footprint, a particle closer than
         ``d_min`` moving towards the wall loses its normal velocity; one found behind the element (up to
-        ``d_min`` deep) is mirrored back in front of it.  Returns the number of corrections."""
+        ``d_min`` deep) is mirrored back in front of it.  Returns the number of corrections.
+
+        Mirror images of elements are skipped: the fluid never lies on their side of a mirror plane
+        (the planes' own safeguard keeps it there), and the square footprint of an image element at a
+        thin edge cut by the plane (a hull's stem on the centre plane) overhangs the real side, where
+        a particle "behind" it would be mirrored through the plane."""
         e, t = self.elements, self.to_elements
-        return int(_no_penetration(x, v, t.start, t.index, e.centroid, e.normal, e.t1, e.t2, e.half, d_min))
+        return int(_no_penetration(x, v, t.start, t.index, e.centroid, e.normal, e.t1, e.t2, e.half, e.body,
+                                   d_min))
 
 
 @njit(**JIT_PARALLEL)
-def _no_penetration(x, v, start, index, c, nrm, t1, t2, half, d_min):
+def _no_penetration(x, v, start, index, c, nrm, t1, t2, half, body, d_min):
     count = 0
     for i in prange(x.shape[0]):
         hits = 0
         for k in range(start[i], start[i + 1]):
             s = index[k]
+            if body[s] < 0:  # a mirror image (IMAGE): see enforce_no_penetration
+                continue
             rx = x[i, 0] - c[s, 0]
             ry = x[i, 1] - c[s, 1]
             rz = x[i, 2] - c[s, 2]

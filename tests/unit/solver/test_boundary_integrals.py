@@ -145,3 +145,25 @@ def test_a_body_cut_by_a_symmetry_plane_equals_the_whole_body():
     g_half, gr_half = shepard_factor(half, GAUSS, h, pts)
     assert np.abs(g_half - g_whole).max() < 1e-3  # the square-patch frames of the images differ slightly
     assert np.abs(gr_half - gr_whole).max() < 1e-6 * np.abs(gr_whole).max() + 1e-9
+
+
+def test_the_safeguard_mirrors_particles_back_through_real_elements_only():
+    # a particle 0.3 of d_min "behind" an element inside its footprint is mirrored in front of it; behind a
+    # mirror IMAGE (the other half of a hull cut by a symmetry plane) it must stay where it is: the image's
+    # square footprint at a thin stem overhangs the fluid side, and mirroring would push it through the plane
+    from solver.boundaries import SurfaceElements
+    from solver.boundaries.boundary_integrals import BoundaryIntegralWalls
+    from solver.boundaries.surface_elements import IMAGE
+
+    h, d_min = 0.02, 0.0045
+    c = np.array([[0.0, -0.001, 0.0], [0.5, -0.001, 0.0]])
+    n = np.array([[0.0, -1.0, 0.0], [0.0, -1.0, 0.0]])
+    el = SurfaceElements(c, np.full(2, 0.01**2), n, np.array([0, IMAGE]), ["hull"], [True])
+    walls = BoundaryIntegralWalls(el, GAUSS, h, (0, 0, -9.81))
+    x = np.array([[0.0, 0.002, 0.0], [0.5, 0.002, 0.0]])
+    v = np.array([[0.0, 0.1, 0.0], [0.0, 0.1, 0.0]])
+    walls.rebuild(x, x)
+    hits = walls.enforce_no_penetration(x, v, d_min)
+    assert hits == 1
+    assert x[0, 1] == pytest.approx(-0.001 - 0.003)  # behind the real element: mirrored to its front (y < c_y)
+    assert x[1, 1] == 0.002 and v[1, 1] == 0.1        # behind the image: untouched
