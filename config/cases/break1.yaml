@@ -45,7 +45,8 @@ bodies:
 
 open_boundaries:
   inflow: {position: 0.0, velocity: 6.264, depth: 1.0, ramp_time: 1.0}
-  outflow: {position: 25.0, mode: free}   # the fluid crossing the outlet keeps its state (extrapolated)
+  outflow: {position: 25.0, mode: hydrostatic}   # mode free (extrapolated state) was measured to stagnate
+                                   #   at this choked outlet after t = 6 s (docs/validation.md, Break1)
   damping: {length: 0.0}           # free outflow, no damping zone
 
 physics:

@@ -37,10 +37,9 @@ fluid:                             # required, >= 1 block, filled on a cubic lat
 # open_boundaries: null             # optional, default null (closed scene): an open channel along +x
 #   inflow: {position: 0.0, velocity: 0.5, depth: 0.1, ramp_time: null}  # x_in m, U m/s, depth m above
 #                                  #   the bed (domain z min); ramp_time s, null -> (x_out - x_in)/(2U)
-#   outflow: {position: 1.0, length: null, mode: null}   # x_out m; buffer length m, null -> 3h + skin + dx;
-#                                  #   mode: hydrostatic (still water of the inflow depth) | free (the
-#                                  #   crossing fluid's state extrapolated); null -> hydrostatic with a
-#                                  #   damping zone, free without one
+#   outflow: {position: 1.0, length: null, mode: hydrostatic}   # x_out m; buffer length m, null ->
+#                                  #   3h + skin + dx; mode: hydrostatic (still water of the inflow
+#                                  #   depth, default) | free (the crossing fluid's state extrapolated)
 #   damping: {length: null, sigma_max: null, relax_density: true}  # m (0 = none; null -> 2 pi U^2/g),
 #                                  #   1/s (null -> 3 g/U); see config/cases/open_channel.yaml
 #     # lateral_width: 0.0, lateral_sides: [min, max]   # m, strips along the side walls (0 = none)

@@ -159,7 +159,7 @@ class OpenBoundariesConfig:
     damping_length: Any       # m or None (2 pi U^2 / g); 0 = no damping zone
     sigma_max: Any            # 1/s or None (3 g / U)
     relax_density: bool
-    outflow_mode: str = "hydrostatic"  # hydrostatic | free (resolved: null -> by the damping zone)
+    outflow_mode: str = "hydrostatic"  # hydrostatic | free
     lateral_width: float = 0.0         # m; 0 = no lateral damping strips
     lateral_sides: tuple = ("min", "max")
 

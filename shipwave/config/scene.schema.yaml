@@ -229,24 +229,26 @@ properties:
             description: "Outflow buffer length, m; particles past outflow.position + length are deleted. Default null: 3h + skin + dx (the kernel support and one spacing)."
             x-fix: "give a length in metres of at least the kernel support 3h, or null"
           mode:
-            type: [string, "null"]
-            enum: [hydrostatic, free, null]
-            default: null
+            type: string
+            enum: [hydrostatic, free]
+            default: hydrostatic
             description: >-
               What the outflow particles carry (solver/open_boundaries/outflow.py).
               hydrostatic: the still-water state of the inflow depth, moving with
-              U(t) (u = U, p = rho0 g (bed + depth - z)); right behind a damping
-              zone, which has relaxed the flow to that state (the ship case,
-              method_notes §5.2).  free: the state of the fluid crossing the
+              U(t) (u = U, p = rho0 g (bed + depth - z)); consistent behind a
+              damping zone, which relaxes the flow to that state (the ship case,
+              method_notes §5.2), and its lower pressure under a deeper outlet flow
+              draws that flow out.  free: the state of the fluid crossing the
               outlet, extrapolated every step with zero normal gradient through
               nodes mirrored into the fluid (Tafuni et al. 2018; density less its
               hydrostatic gradient, so p = rho0 g (eta_local - z) for a hydrostatic
               flow of any local level), the particles moving with their own
-              velocity; for an outlet whose flow differs from the inflow's (Break1).
-              Default null: hydrostatic when there is a damping zone
-              (damping.length > 0 or null), free without one (damping.length: 0),
-              since nothing then makes the outlet flow the still-water state.
-            x-fix: "use hydrostatic or free (or null for the default)"
+              velocity: imposes nothing, for a supercritical outlet whose state
+              differs from the inflow's; it holds no level, so a subcritical outlet
+              flow can stagnate (measured in Break1, docs/validation.md).  Default
+              hydrostatic (passes both test flows; free stagnated the choked Break1
+              outlet).
+            x-fix: "use hydrostatic or free"
       damping:
         type: object
         additionalProperties: false

@@ -211,7 +211,7 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
         depth=float(ob["inflow"]["depth"]), ramp_time=ob["inflow"]["ramp_time"],
         outflow_position=float(ob["outflow"]["position"]), outflow_length=ob["outflow"]["length"],
         damping_length=ob["damping"]["length"], sigma_max=ob["damping"]["sigma_max"],
-        relax_density=bool(ob["damping"]["relax_density"]), outflow_mode=_outflow_mode(ob),
+        relax_density=bool(ob["damping"]["relax_density"]), outflow_mode=str(ob["outflow"]["mode"]),
         lateral_width=float(ob["damping"]["lateral_width"]),
         lateral_sides=tuple(dict.fromkeys(ob["damping"]["lateral_sides"])))
     rx = d.get("relaxation")
@@ -237,15 +237,6 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
                        fluid=fluid, physics=physics, numerics=numerics, run=settings,
                        source=source, scale=scale, overrides=applied, bodies=bodies, probes=probes,
                        open_boundaries=open_boundaries, relaxation=relaxation)
-
-
-def _outflow_mode(ob: dict) -> str:
-    """``outflow.mode``; null: hydrostatic behind a damping zone (it relaxes the flow to the still-water
-    state the buffer imposes), free without one (nothing makes the outlet flow that state)."""
-    mode = ob["outflow"].get("mode")
-    if mode is not None:
-        return str(mode)
-    return "free" if ob["damping"]["length"] == 0 else "hydrostatic"
 
 
 def _body(b: dict, source: Path) -> Body:

@@ -1,4 +1,4 @@
-"""The ``open_boundaries.outflow.mode`` key: defaults by case, the class it selects, and bad input."""
+"""The ``open_boundaries.outflow.mode`` key: its default, the class it selects, and bad input."""
 import subprocess
 import sys
 from pathlib import Path
@@ -23,13 +23,13 @@ def _write(tmp_path, edit):
 
 
 @pytest.mark.parametrize("damping, mode, expected", [
-    ({"length": 0.08}, None, "hydrostatic"),  # behind a damping zone: the still-water state
-    ({}, None, "hydrostatic"),                # the default zone (2 pi U^2/g, capped) is a zone too
-    ({"length": 0.0}, None, "free"),          # no zone: nothing makes the outlet flow still water
+    ({"length": 0.08}, None, "hydrostatic"),  # the default, behind a damping zone
+    ({"length": 0.0}, None, "hydrostatic"),   # and without one
     ({"length": 0.08}, "free", "free"),
+    ({"length": 0.0}, "free", "free"),
     ({"length": 0.0}, "hydrostatic", "hydrostatic"),
 ])
-def test_default_mode_follows_the_damping_zone(tmp_path, damping, mode, expected):
+def test_mode_default_and_choice(tmp_path, damping, mode, expected):
     def edit(d):
         d["open_boundaries"]["damping"] = damping
         if mode is not None:
@@ -45,9 +45,10 @@ def test_default_mode_follows_the_damping_zone(tmp_path, damping, mode, expected
     assert scene.summary()["open_channel"]["outflow_mode"] == expected
 
 
-def test_break_cases_use_the_free_outflow():
+def test_break_cases_keep_the_hydrostatic_outflow():
+    # the free outflow stagnated Break1's choked outlet after t = 6 s (docs/validation.md)
     for case in ("break1", "break2"):
-        assert load_scene(ROOT / "config" / "cases" / f"{case}.yaml").open_boundaries.outflow_mode == "free"
+        assert load_scene(ROOT / "config" / "cases" / f"{case}.yaml").open_boundaries.outflow_mode == "hydrostatic"
 
 
 def test_override_on_the_command_line_form():
