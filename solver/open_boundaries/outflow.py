@@ -11,10 +11,10 @@ scene's ``open_boundaries.outflow.mode`` picks the class; the other one's code n
   .. math:: \mathbf u_b=U_\infty(t)\hat{\mathbf x},\qquad
             \rho_b=\rho_0+\rho_0|g|(z_s-z_b)/c_0^2,\quad z_s=z_{bed}+H_{in}.
 
-  Right behind a damping zone (the ship case, method_notes §5.2), which has already relaxed
-  the flow to this state.  Wrong where the outlet flow is not that state: with a section
-  narrower than the inlet's (Break1: 1.5 m deep at the outlet for 1 m at the inlet) the
-  buffer drains a deeper flow at U and takes less mass than enters.
+  Consistent behind a damping zone (the ship case, method_notes §5.2), which has already
+  relaxed the flow to this state.  Where the outlet flow is deeper than :math:`H_{in}` its
+  lower pressure draws the flow out (a drawdown): in Break1, whose throat at the outlet is
+  choked, that holds the outflow at the critical discharge (docs/validation.md).
 
 * :class:`FreeOutflow` (``mode: free``): the state of the fluid crossing the outlet,
   extrapolated with zero normal gradient through mirrored nodes every step
@@ -44,6 +44,12 @@ scene's ``open_boundaries.outflow.mode`` picks the class; the other one's code n
   would stay in the buffer), and a level measured in bins needs a bin size and a surface
   criterion; the mirrored Shepard sums need neither, and their density reduction makes the
   hydrostatic part exact at any local depth.
+
+  Limit (shared by every zero-gradient outlet): it holds no level.  Right for a supercritical
+  outlet, where nothing travels upstream; a subcritical outlet flow that something slows can
+  stagnate -- measured in Break1's choked throat, where mass out fell from 60 to 25 t/s
+  between t = 5 and 12 s while the hydrostatic buffer held 63 t/s.  Hence the default is
+  ``hydrostatic``.
 """
 import numpy as np
 
