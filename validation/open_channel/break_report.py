@@ -75,29 +75,32 @@ def crest_height(x):
     return float(x[on, 2].max() - H) if on.any() else 0.0
 
 
-def mass_balance(run, t_from=T_BALANCE):
-    """Fluid count at the first and last diagnostics rows, and the mass fluxes in and out [kg/s]:
-    least-squares slopes of the cumulative masses over the rows with t > t_from."""
+def mass_balance(run, t_from=T_BALANCE, t_to=np.inf):
+    """Fluid count at the first row and at the last row up to t_to, and the mass fluxes in and out
+    [kg/s]: least-squares slopes of the cumulative masses over the rows with t_from < t <= t_to."""
     import csv
 
     with open(Path(run) / "diagnostics.csv") as f:
         rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))]
     t = np.array([float(r["time"]) for r in rows])
-    sel = t > t_from
+    sel = (t > t_from) & (t <= t_to + 1e-9)
+    last = int(np.nonzero(t <= t_to + 1e-9)[0][-1])
     m_in = np.array([float(r["mass_in"]) for r in rows])
     m_out = np.array([float(r["mass_out"]) for r in rows])
     f_in, f_out = np.polyfit(t[sel], m_in[sel], 1)[0], np.polyfit(t[sel], m_out[sel], 1)[0]
-    return {"n_fluid_start": int(float(rows[0]["n_fluid"])), "n_fluid_end": int(float(rows[-1]["n_fluid"])),
+    return {"n_fluid_start": int(float(rows[0]["n_fluid"])), "n_fluid_end": int(float(rows[last]["n_fluid"])),
+            "time_end": float(t[last]),
             "mass_flux_in_kg_s": float(f_in), "mass_flux_out_kg_s": float(f_out),
-            "mass_flux_out_over_in": float(f_out / f_in), "balance_from_s": t_from}
+            "mass_flux_out_over_in": float(f_out / f_in), "balance_from_s": t_from,
+            "balance_to_s": float(min(t_to, t[-1]))}
 
 
-def outlet_depth(snaps, dx, x_out=WALL_X[1], t_from=T_BALANCE):
-    """Time-mean over the snapshots with t > t_from of the mean, over the wet 1 dx columns in y of the
-    strip [x_out - 3 dx, x_out), of the column's highest particle z + dx/2 [m]."""
+def outlet_depth(snaps, dx, x_out=WALL_X[1], t_from=T_BALANCE, t_to=np.inf):
+    """Time-mean over the snapshots with t_from < t <= t_to of the mean, over the wet 1 dx columns in y
+    of the strip [x_out - 3 dx, x_out), of the column's highest particle z + dx/2 [m]."""
     out = []
     for t, x in snaps:
-        if t <= t_from:
+        if t <= t_from or t > t_to + 1e-9:
             continue
         s = x[(x[:, 0] >= x_out - 3 * dx) & (x[:, 0] < x_out)]
         if s.shape[0] == 0:
@@ -110,8 +113,8 @@ def outlet_depth(snaps, dx, x_out=WALL_X[1], t_from=T_BALANCE):
 SECTIONS = (2.5, 7.5, 12.5, 17.5, 22.5, 24.5)  #: m, the x of the flux sections (slabs 1 m thick)
 
 
-def section_fluxes(run, dx, rho0=1000.0, t_from=T_BALANCE, sections=SECTIONS, slab=1.0):
-    """Time-mean over the snapshots with t > t_from of the mass flux through x = const [kg/s]:
+def section_fluxes(run, dx, rho0=1000.0, t_from=T_BALANCE, t_to=np.inf, sections=SECTIONS, slab=1.0):
+    """Time-mean over the snapshots with t_from < t <= t_to of the mass flux through x = const [kg/s]:
     sum over the fluid in a slab of rho0 dx^3 u_x / slab (the particle mass taken as rho0 dx^3,
     within 0.3 % of the lattice masses; snapshots do not store masses)."""
     import h5py
@@ -119,7 +122,8 @@ def section_fluxes(run, dx, rho0=1000.0, t_from=T_BALANCE, sections=SECTIONS, sl
     acc, n = np.zeros(len(sections)), 0
     for f in sorted((Path(run) / "snapshots").glob("particles_*.h5")):
         with h5py.File(f, "r") as h:
-            if float(h.attrs["time"]) <= t_from:
+            t = float(h.attrs["time"])
+            if t <= t_from or t > t_to + 1e-9:
                 continue
             k = h["kind"][:] == 0
             x, u = h["position"][:][k], h["velocity"][:][k, 0]
@@ -130,7 +134,7 @@ def section_fluxes(run, dx, rho0=1000.0, t_from=T_BALANCE, sections=SECTIONS, sl
     return {f"{xc:g}": float(a / max(n, 1)) for xc, a in zip(sections, acc)}
 
 
-def analyse(label, run):
+def analyse(label, run, window=(T_BALANCE, np.inf)):
     rec = json.loads((Path(run) / "run.json").read_text())
     scene = rec["scene"]
     dx = scene["dx"]
@@ -146,8 +150,9 @@ def analyse(label, run):
     # runs made before outflow.mode existed had the hydrostatic buffer
     mode = (ob.get("outflow") or {}).get("mode") or "hydrostatic"
     return {
-        "outflow_mode": mode, **mass_balance(run), "outlet_depth_m": outlet_depth(snaps, dx),
-        "section_flux_kg_s": section_fluxes(run, dx),
+        "outflow_mode": mode, **mass_balance(run, *window),
+        "outlet_depth_m": outlet_depth(snaps, dx, WALL_X[1], *window),
+        "section_flux_kg_s": section_fluxes(run, dx, 1000.0, *window),
         "label": label, "run": str(run), "status": rec.get("status"), "dx": dx, "scale": rec.get("scene_config", {})
         .get("provenance", {}).get("scale"), "wall_time_s": rec.get("wall_time_s"), "steps": rec.get("steps"),
         "t_end": rows[-1]["time"], "N_part_max": n_max, "H_pj": max(r["H_pj"] for r in rows),
@@ -224,6 +229,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--run", action="append", required=True, help="LABEL=RUN_FOLDER (repeatable)")
     ap.add_argument("--out", default="results/break/report")
+    ap.add_argument("--window", nargs=2, type=float, default=(T_BALANCE, np.inf), metavar=("T0", "T1"),
+                    help="time window of the mass balance, s (default: t > 4 s to the end)")
     args = ap.parse_args(argv)
     from solver.io import write_json_atomic, write_text_atomic
 
@@ -236,7 +243,7 @@ def main(argv=None):
             print(f"break_report: --run {spec}: {run}/run.json not found. Fix: give LABEL=FOLDER of a "
                   "`shipwave run` output folder.", file=sys.stderr)
             return 2
-        res, snaps = analyse(label, run)
+        res, snaps = analyse(label, run, tuple(args.window))
         plot_cut(label, res, snaps, out / f"{label}_cut.png")
         plot_elevation(label, res, snaps, out / f"{label}_elevation.png")
         results.append(res)
@@ -249,13 +256,16 @@ def main(argv=None):
                           for c in cols) + " |" for r in rows) + "\n"
     write_text_atomic(out / "table1.csv", csv)
     write_text_atomic(out / "table1.md", md)
-    bal = ["| run | outflow mode | fluid particles t = 0 -> end | mass flux in / out, t > 4 s [t/s] | out / in "
-           "| outlet depth, t > 4 s [m] |", "|---|---|---|---|---|---|"]
+    t0, t1 = args.window
+    w = f"{t0:g} < t <= {t1:g} s" if np.isfinite(t1) else f"t > {t0:g} s"
+    bal = [f"| run | outflow mode | fluid particles t = 0 -> t_end | mass flux in / out, {w} [t/s] | out / in "
+           f"| outlet depth, {w} [m] |", "|---|---|---|---|---|---|"]
     for r in results:
-        bal.append(f"| {r['label']} | {r['outflow_mode']} | {r['n_fluid_start']} -> {r['n_fluid_end']} | "
+        bal.append(f"| {r['label']} | {r['outflow_mode']} | {r['n_fluid_start']} -> {r['n_fluid_end']} "
+                   f"(t_end = {r['time_end']:.2f} s) | "
                    f"{r['mass_flux_in_kg_s'] / 1e3:.1f} / {r['mass_flux_out_kg_s'] / 1e3:.1f} | "
                    f"{r['mass_flux_out_over_in']:.3f} | {r['outlet_depth_m']:.2f} |")
-    bal += ["", "Mass flux through sections x = const, time mean over the snapshots with t > 4 s [t/s]:", "",
+    bal += ["", f"Mass flux through sections x = const, time mean over the snapshots with {w} [t/s]:", "",
             "| run | " + " | ".join(f"x = {xc:g} m" for xc in SECTIONS) + " |", "|---|" + "---|" * len(SECTIONS)]
     for r in results:
         bal.append(f"| {r['label']} | " + " | ".join(f"{r['section_flux_kg_s'][f'{xc:g}'] / 1e3:.1f}"
