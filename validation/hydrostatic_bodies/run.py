@@ -23,7 +23,7 @@ CASES = {
     # case: (scene file, still-water level [m], {body: submerged volume [m^3]})
     "box": ("hydrostatic_box.yaml", 0.3, {"box": 0.1**3}),
     # half domain (centre-plane mirror): the half hull displaces V/2
-    "wigley": ("hydrostatic_wigley.yaml", 0.12, {"hull": 0.5 * 4.0 / 9.0 * 1.0 * 0.186 * 0.063}),
+    "wigley": ("hydrostatic_wigley.yaml", 0.126, {"hull": 0.5 * 4.0 / 9.0 * 1.0 * 0.186 * 0.063}),
 }
 TARGET = 0.02  # issue 3: pressure at the elements and vertical force within 2 %
 
