@@ -34,6 +34,7 @@ shell.prefix(f'set -euo pipefail; export PATH="{Path(sys.executable).parent}:$PA
 
 
 include: "rules/common.smk"
+include: "rules/hull.smk"
 include: "rules/solve.smk"
 include: "rules/extract.smk"
 include: "rules/compare.smk"

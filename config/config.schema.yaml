@@ -44,6 +44,20 @@ properties:
           default: {}
           description: "scene overrides, key -> value (shipwave run --set key=value), e.g. numerics.cfl: 1.0"
         in_run_probes: {type: boolean, default: false, description: "the run writes probes.csv (declared output)"}
+        hulls:
+          type: object
+          default: {}
+          propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
+          description: >-
+            body name of the scene -> {args: "shipwave hull body arguments"}: the hull rule meshes that
+            body for each scale (element size 0.5 h of the run, `shipwave hull --scene --scene-scale`)
+            and the run reads it (--set bodies.K.file=...)
+          additionalProperties:
+            type: object
+            required: [args]
+            additionalProperties: false
+            properties:
+              args: {type: string, description: "e.g. --ruled --ruled-length 20 (no --out, --scene, --element-size)"}
         threads: {type: integer, minimum: 1}
         mpi_tasks: {type: integer, minimum: 1}
         extract:

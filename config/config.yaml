@@ -44,12 +44,16 @@ cases:
     pending_reason: "open-channel case of issue 5; Table I size (4e6 particles) is a cluster run"
     scene: config/cases/break1.yaml
     scales: [1]
+    hulls:             # the ruled wall meshed for each scale (rule hull: shipwave hull --scene --scene-scale)
+      ruled_wall: {args: "--ruled --ruled-length 20"}
 
   break2:
     enabled: false
     pending_reason: "open-channel case of issue 5; Table I size (32e6 particles) is a cluster run"
     scene: config/cases/break2.yaml
     scales: [1]
+    hulls:             # the ruled wall meshed for each scale (rule hull: shipwave hull --scene --scene-scale)
+      ruled_wall: {args: "--ruled --ruled-length 20"}
 
   spheric_test2:       # SPHERIC Test 2 (Kleefsman 2005): 3D dam break on a box, gauges and pressures
     # Not in the default campaign: at scale 3 (dx 0.06 m, 2880 particles) 3 s of simulated time took

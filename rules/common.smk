@@ -2,6 +2,8 @@
 # Paths in the config are relative to the repository root (the folder of the Snakefile).
 import shlex
 
+import yaml
+
 REPO = Path(workflow.basedir)
 
 
@@ -61,9 +63,32 @@ def mpi_of(wildcards):
 
 
 def run_sets(wildcards):
-    """--set arguments of the case's numerics overrides (part of the run's params: a change re-runs it)."""
+    """--set arguments of the case's numerics overrides (part of the run's params: a change re-runs it),
+    and the hull files meshed for this scale, as absolute paths (a scene resolves relative ones against
+    its own folder)."""
     items = case_cfg(wildcards).get("set", {}) or {}
-    return " ".join(f"--set {shlex.quote(f'{k}={v}')}" for k, v in sorted(items.items()))
+    sets = [f"--set {shlex.quote(f'{k}={v}')}" for k, v in sorted(items.items())]
+    for body, path in zip(case_cfg(wildcards).get("hulls", {}), case_hulls(wildcards)):
+        sets.append(f"--set {shlex.quote(f'bodies.{body_index(wildcards.case, body)}.file={Path(path).resolve()}')}")
+    return " ".join(sets)
+
+
+def case_hulls(wildcards):
+    """The hull files of the case at this scale (outputs of the hull rule)."""
+    return [f"results/{wildcards.case}/{wildcards.scale}/hull/{b}.h5" for b in case_cfg(wildcards).get("hulls", {})]
+
+
+def body_index(case, body):
+    """Position of body ``body`` in the case's scene file (for --set bodies.K.file)."""
+    scene = repo_path(ENABLED[case]["scene"])
+    names = [b.get("name") for b in (yaml.safe_load(Path(scene).read_text()).get("bodies") or [])]
+    if body not in names:
+        raise WorkflowError(
+            f"config/config.yaml: cases.{case}.hulls.{body}: the scene {scene} has no body named {body!r} "
+            f"(its bodies: {names}). Fix: use one of those names."
+        )
+    return names.index(body)
+
 
 
 def extract_args(wildcards):

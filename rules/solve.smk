@@ -14,6 +14,7 @@ RUN_SHELL = (
 rule run:
     input:
         scene=scene_file,
+        hulls=case_hulls,
     output:
         record="results/{case}/{scale}/run/run.json",
         diagnostics="results/{case}/{scale}/run/diagnostics.csv",

@@ -80,3 +80,37 @@ def test_shipwave_campaign_command_dry_run(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "--snakefile" in out and str(cfg) in out
     assert not (tmp_path / "results").exists()  # a dry run writes nothing
+
+
+def _break1_campaign(tmp_path, scale, hulls=None):
+    cfg = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    case = {**cfg["cases"]["break1"], "enabled": True, "scales": [scale], "set": {"run.t_end": 0.01}}
+    if hulls is not None:
+        case["hulls"] = hulls
+    cfg["cases"] = {"break1": case}
+    return write_config(tmp_path / "c.yaml", cfg)
+
+
+def test_hull_rule_meshes_the_body_for_each_scale_and_the_run_reads_it(tmp_path):
+    from shipwave.hull import read_elements
+
+    cfg = _break1_campaign(tmp_path, 5)
+    res = snakemake(tmp_path, "-n", "-p", "-c1", config=cfg)
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert {"hull", "run"} <= {r for r, _ in planned_jobs(res.stdout)}
+    assert ("shipwave hull --ruled --ruled-length 20 --scene " + str(REPO / "config" / "cases" / "break1.yaml")
+            + " --scene-scale 5 --out results/break1/5/hull/ruled_wall.h5") in res.stdout
+    assert f"--set bodies.0.file={tmp_path.resolve()}/results/break1/5/hull/ruled_wall.h5" in res.stdout
+    # the hull job itself (about a second): elements of 0.5 h of the run at scale 5 (h = 1.33 * 0.2 m)
+    res = snakemake(tmp_path, "-c1", "results/break1/5/hull/ruled_wall.h5", config=cfg)
+    assert res.returncode == 0, res.stderr[-3000:]
+    el = read_elements(tmp_path / "results" / "break1" / "5" / "hull" / "ruled_wall.h5")
+    h = 1.33 * 0.2
+    assert 0.4 * h < el.attrs["element_size_max"] <= 0.5 * h * (1 + 1e-6)
+
+
+def test_hull_of_a_body_the_scene_does_not_have_is_refused(tmp_path):
+    cfg = _break1_campaign(tmp_path, 5, hulls={"keel": {"args": "--ruled"}})
+    res = snakemake(tmp_path, "-n", config=cfg)
+    out = res.stdout + res.stderr
+    assert res.returncode != 0 and "cases.break1.hulls.keel" in out and "ruled_wall" in out and "Fix:" in out
