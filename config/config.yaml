@@ -1,5 +1,5 @@
-# The default campaign: the validation cases that exist, at coarse scales (README: about 10 minutes
-# on 2 cores).  Schema with every key: config/config.schema.yaml.  Paths are relative to the
+# The default campaign: the validation cases that exist, at coarse scales (README: 4.3 min measured
+# on 2 idle cores, install included).  Schema with every key: config/config.schema.yaml.  Paths are relative to the
 # repository root.  Each case runs once per scale (dx multiplier); `set` holds its numerics
 # overrides (changing them re-runs only that case's chain).
 solver:
@@ -56,10 +56,11 @@ cases:
       ruled_wall: {args: "--ruled --ruled-length 20"}
 
   spheric_test2:       # SPHERIC Test 2 (Kleefsman 2005): 3D dam break on a box, gauges and pressures
-    # Not in the default campaign: at scale 3 (dx 0.06 m, 2880 particles) 3 s of simulated time took
-    # 592 s (one thread, loaded machine; docs/validation.md), so the 6 s of the experiment cost ~20 min.
+    # Not in the default campaign: at scale 3 (dx 0.06 m, 2880 particles) the experiment's 6 s took 142 s
+    # with two threads on the idle machine (592 s for 3 s with one thread under load; docs/validation.md),
+    # which would more than half again the campaign's 4.3 min.
     enabled: false
-    pending_reason: "not in the default campaign (~20 min at scale 3 on 2 cores); set cases.spheric_test2.enabled: true"
+    pending_reason: "not in the default campaign (6 s at scale 3: 142 s on 2 idle cores; 3 s took 592 s on 1 thread under load); set cases.spheric_test2.enabled: true"
     scene: config/cases/spheric_test2.yaml
     scales: [3]
     in_run_probes: true          # its run writes probes.csv (H1..H4 heights, P1..P8 pressures)

@@ -57,15 +57,14 @@ def _hull(cfg, j, b, size):
 
 
 def _check_file_element_size(cfg, j, b, hull):
-    """A hull file meshed for a coarser run would silently degrade the wall terms: refuse it.
-
-    Limit: longest triangle edge <= h (as for ``element_size`` of a parametric hull; method_notes §4.3).
-    """
+    """A hull file meshed for a coarser run would silently degrade the wall terms: refuse it (the limit of
+    ``element_size`` for a hull, :func:`shipwave.config.checks.element_size_limit`)."""
     from .config import SceneError
+    from .config.checks import element_size_limit
 
     h = cfg.numerics.h
     edge = hull.attrs.get("element_size_max")
-    if edge is None or float(edge) <= h * (1 + 1e-9):
+    if edge is None or float(edge) <= element_size_limit("file", h) * (1 + 1e-9):
         return
     raise SceneError(
         str(cfg.source),

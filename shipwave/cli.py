@@ -8,7 +8,6 @@ blew up (message names step, time, particles and cause; run.json says so),
 130 interrupted.
 """
 import argparse
-import os
 import sys
 from pathlib import Path
 
@@ -122,13 +121,17 @@ def run_scene(cfg, out, quiet=False):
     return rec
 
 
+#: largest particle shift during relaxation [dx] above which the run warns that the start was not at rest
+RELAX_SHIFT_WARN = 0.5
+
+
 def _relax(scene, cfg, quiet):
     """The scene with its particles relaxed at rest (``relaxation:``; solver.relaxation)."""
     from solver import BlowUpError
-    from solver.relaxation import relax
+    from solver.relaxation import default_damping_time, relax
 
     rx = cfg.relaxation
-    tau = rx.damping_time if rx.damping_time is not None else 10.0 * scene.h / scene.eos.c0
+    tau = rx.damping_time if rx.damping_time is not None else default_damping_time(scene)
     if not quiet:
         print(f"shipwave: {cfg.name}: relaxing the initial particles at rest for {rx.duration:g} s "
               f"(velocity damping time {tau:.3g} s)", flush=True)
@@ -150,10 +153,6 @@ def _relax(scene, cfg, quiet):
               "relax only still water, check the layout next to the bodies, or remove relaxation:.",
               file=sys.stderr, flush=True)
     return scene, record
-
-
-#: largest particle shift during relaxation [dx] above which the run warns that the start was not at rest
-RELAX_SHIFT_WARN = 0.5
 
 
 def _check_out(out):

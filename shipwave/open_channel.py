@@ -112,8 +112,8 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
     if L_d > x_out - x_in:
         raise _error(cfg, "open_boundaries.damping.length", f"is {L_d:g} m, longer than the channel "
                      f"({x_out - x_in:g} m)", "give a shorter zone, or null for the default")
+    sigma = 3.0 * g_abs / U if ob.sigma_max is None else float(ob.sigma_max)  # outlet zone and lateral strips
     if L_d > 0.0:
-        sigma = 3.0 * g_abs / U if ob.sigma_max is None else float(ob.sigma_max)
         damping = DampingZone(x_out - L_d, x_out, sigma, ob.relax_density, z_bed + ob.depth, cfg.physics.rho0,
                               cfg.physics.c0, g_abs)
     lateral = ()
@@ -124,8 +124,7 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
                          f"is {ob.lateral_width:g} m on {n_sides} side{'s' if n_sides > 1 else ''}, which covers the "
                          f"channel's whole width {y_hi - y_lo:g} m: no undamped flow would remain",
                          f"give less than {(y_hi - y_lo) / n_sides:g} m (or 0 for none)")
-        sigma_l = 3.0 * g_abs / U if ob.sigma_max is None else float(ob.sigma_max)
-        lateral = tuple(LateralDampingZone(y_lo if side == "min" else y_hi, side, ob.lateral_width, sigma_l,
+        lateral = tuple(LateralDampingZone(y_lo if side == "min" else y_hi, side, ob.lateral_width, sigma,
                                            ob.relax_density, z_bed + ob.depth, cfg.physics.rho0, cfg.physics.c0,
                                            g_abs) for side in ob.lateral_sides)
     channel = OpenChannel(x_in, x_out, z_bed, ob.depth, y_lo, y_hi, RampedStream(U, ramp), out_len, damping,

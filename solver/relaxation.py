@@ -23,13 +23,24 @@ import time as wallclock
 import numpy as np
 
 
+#: default damping time in units of h/c0: about 7 steps at CFL 1.5, which overdamps the acoustic modes
+#: of a column a few tens of h deep
+DAMPING_TIME_H_OVER_C0 = 10.0
+
+
+def default_damping_time(scene) -> float:
+    """tau = 10 h/c0 [s] (:data:`DAMPING_TIME_H_OVER_C0`)."""
+    return DAMPING_TIME_H_OVER_C0 * scene.h / scene.eos.c0
+
+
 def damp_velocities(v: np.ndarray, dt: float, damping_time: float) -> None:
     """u <- u exp(-dt/τ) in place (dt, τ in s)."""
     v *= math.exp(-dt / damping_time)
 
 
-def relax(scene, duration: float, damping_time: float, progress=None):
-    """Advance ``scene`` at rest for ``duration`` [s] with the velocity damping of time ``damping_time`` [s].
+def relax(scene, duration: float, damping_time: float = None, progress=None):
+    """Advance ``scene`` at rest for ``duration`` [s] with the velocity damping of time ``damping_time`` [s]
+    (None: :func:`default_damping_time`).
 
     Returns ``(relaxed_scene, record)``: the scene with the relaxed particles as its fluid (same ids,
     masses; positions, velocities and densities after relaxation) and a JSON-able record (duration,
@@ -39,11 +50,11 @@ def relax(scene, duration: float, damping_time: float, progress=None):
     """
     from .simulation import Simulation
 
+    if damping_time is None:
+        damping_time = default_damping_time(scene)
     if not (duration > 0.0 and damping_time > 0.0):
         raise ValueError(f"relaxation needs duration > 0 and damping_time > 0 (got {duration}, {damping_time})")
     sim = Simulation(scene, t_end=duration, out_dir=None, progress_interval_s=0)
-    x0 = dict(zip(sim.fluid.id.tolist(), range(sim.fluid.n)))
-    start = sim.fluid.x.copy()
     t_wall = wallclock.perf_counter()
     ke_peak = 0.0
     while sim.time < duration * (1.0 - 1e-12):
@@ -53,9 +64,9 @@ def relax(scene, duration: float, damping_time: float, progress=None):
         sim._check()
         if progress is not None:
             progress(sim.step, sim.time)
-    relaxed = sim.fluid.copy()
-    order = np.array([x0[i] for i in relaxed.id.tolist()])
-    shift = np.linalg.norm(relaxed.x - start[order], axis=1)
+    relaxed = sim.fluid.copy()  # re-sorted by cell: compare with the start particle by particle through the ids
+    before, after = np.argsort(scene.fluid.id), np.argsort(relaxed.id)
+    shift = np.linalg.norm(relaxed.x[after] - scene.fluid.x[before], axis=1)
     record = {
         "duration_s": float(duration),
         "damping_time_s": float(damping_time),

@@ -29,6 +29,13 @@ def semantic_problems(d: dict, scale: float) -> list[Problem]:
     return probs
 
 
+def element_size_limit(kind: str, h: float) -> float:
+    """Largest element size [m] of a body for a run of smoothing length ``h`` (method_notes §4.3): the
+    square side of a box, 0.5 h; the longest triangle edge of a hull (``wigley``, ``file``), h
+    (sqrt(area) ~ 0.6 edge)."""
+    return (0.5 if kind == "box" else 1.0) * h
+
+
 def _relaxation_problems(d: dict) -> list[Problem]:
     # an open channel's buffers move with the stream from t = 0; relaxing them at rest is not built
     if d.get("relaxation") is not None and d.get("open_boundaries") is not None:
@@ -140,8 +147,7 @@ def _body_problems(d: dict) -> list[Problem]:
                                "give every body its own name"))
         names.setdefault(b["name"], j)
         es = b.get("element_size")
-        # boxes: square side; hulls: longest triangle edge (sqrt(area) ~ 0.6 edge)
-        limit = 0.5 * h if "box" in b else 1.0 * h
+        limit = element_size_limit("box" if "box" in b else "hull", h)
         if es is not None and es > limit * (1 + 1e-9):
             out.append(Problem(("bodies", j, "element_size"),
                                f"{show(es)} m is larger than {show(limit)} m ({'0.5 h for box squares' if 'box' in b else 'h for triangle edges'}; "

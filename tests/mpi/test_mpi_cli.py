@@ -98,3 +98,23 @@ def test_a_blow_up_on_one_rank_stops_every_rank_like_the_serial_run(tmp_path):
     assert e1 == e2 and "Run stopped at step" in e1
     assert r2.stderr.count("Run stopped at step") == 2  # rank 0 only: the message and the final line
     assert (tmp_path / "p" / "last_good.xdmf").exists()
+
+
+def test_relaxation_before_the_decomposition_gives_the_serial_state(tmp_path):
+    # relaxation runs serially on every rank before the slabs are cut (docs/architecture.md): the
+    # relaxed start and the run from it equal the serial ones
+    relax = ["--set", "relaxation={duration: 0.01}"]
+    serial, par = tmp_path / "serial", tmp_path / "mpi2"
+    r1 = run_mpi(1, [*SHIPWAVE, *RUN, *relax, "--out", serial])
+    r2 = run_mpi(2, [*SHIPWAVE, *RUN, *relax, "--out", par])
+    assert r1.returncode == 0, r1.stderr
+    assert r2.returncode == 0, r2.stderr
+    rx1 = json.loads((serial / "run.json").read_text())["relaxation"]
+    rx2 = json.loads((par / "run.json").read_text())["relaxation"]
+    assert rx2["steps"] == rx1["steps"] > 0
+    assert rx2["kinetic_energy_end_J"] == rx1["kinetic_energy_end_J"]
+    assert rx2["max_shift_over_dx"] == rx1["max_shift_over_dx"] > 0
+    a, ta = _last_snapshot(serial)
+    b, tb = _last_snapshot(par)
+    assert ta == tb and np.array_equal(a["id"], b["id"])
+    assert np.abs(a["position"] - b["position"]).max() < 1e-10 * np.abs(a["position"]).max()

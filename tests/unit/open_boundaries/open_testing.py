@@ -1,7 +1,9 @@
 """Helpers for the open-boundary tests: a small quasi-2D channel scene built directly on the solver."""
 import math
+from pathlib import Path
 
 import numpy as np
+import yaml
 
 from solver import hydrostatic_block
 from solver.boundaries import MirrorWalls, WallPlane
@@ -11,6 +13,43 @@ from solver.terms import (AntuonoDensityDiffusion, ArtificialViscosity, Continui
                           PressureGradient)
 
 G = 9.81
+ROOT = Path(__file__).resolve().parents[3]
+CI_CASE = ROOT / "config" / "cases" / "open_channel_ci.yaml"
+
+
+def write_ci_case(tmp_path, edit):
+    """The CI channel scene file with ``edit(dict)`` applied, written to ``tmp_path/case.yaml``."""
+    d = yaml.safe_load(CI_CASE.read_text())
+    edit(d)
+    p = tmp_path / "case.yaml"
+    p.write_text(yaml.safe_dump(d))
+    return p
+
+
+def continued_fluid_pair(sim, scene, t):
+    """The open right-hand side of ``sim`` at time ``t`` and its reference: the plain RightHandSide over
+    the fluid and the buffer rows together, every row integrated (a continued fluid).  The fluid is
+    first moved with the stream like the buffers.  Returns (fluid, drho, acc, drho_ref, acc_ref, rhs)
+    with the reference cut to the fluid rows."""
+    from solver.particles import FluidParticles, concatenate
+    from solver.rhs import RightHandSide
+
+    op = sim.open
+    op.time = t
+    f = sim.fluid
+    f.x[:, 0] += op.displacement()
+    xb, vb, rb, mb = op.imposed_state()
+    ref = concatenate([f, FluidParticles(xb, vb, rb, mb, op.all_ids())])
+    plain = RightHandSide(scene.kernel, scene.h, scene.pair_terms, scene.body_terms, scene.eos, scene.constants,
+                          walls=scene.walls, skin=scene.skin, dx=scene.dx)
+    plain.rebuild(ref.x, ref.v, ref.rho, ref.m)
+    d_ref, a_ref = np.zeros(ref.n), np.zeros((ref.n, 3))
+    plain(ref.x, ref.v, ref.rho, ref.m, d_ref, a_ref)
+    rhs = sim.rhs
+    rhs.rebuild(f.x, f.v, f.rho, f.m)
+    d, a = np.zeros(f.n), np.zeros((f.n, 3))
+    rhs(f.x, f.v, f.rho, f.m, d, a)
+    return f, d, a, d_ref[:f.n], a_ref[:f.n], rhs
 
 
 def channel_scene(dx=0.01, depth_cells=10, length_cells=30, width_cells=4, froude=0.5, ramp_time=0.0,

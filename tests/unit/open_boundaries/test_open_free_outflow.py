@@ -6,12 +6,10 @@ eta = 15 dx, not at the inflow depth H = 10 dx that the hydrostatic buffer impos
 import numpy as np
 import pytest
 
-from open_testing import channel_scene
+from open_testing import channel_scene, continued_fluid_pair
 from solver import hydrostatic_block
 from solver.kernels import get_kernel
 from solver.open_boundaries import FreeOutflow, HydrostaticOutflow, OpenChannelSimulation, RampedStream
-from solver.particles import FluidParticles, concatenate
-from solver.rhs import RightHandSide
 
 DX = 0.01
 RHO0, C0, G = 1000.0, 10.0, 9.81
@@ -168,21 +166,9 @@ def test_free_buffer_rows_equal_continued_fluid_rows_in_a_uniform_stream():
     op = sim.open
     assert isinstance(op.outflow, FreeOutflow) and op.outflow.n > 0
     np.testing.assert_allclose(op.outflow.v[:, 0], scene.channel.stream.U, rtol=1e-12)
-    op.time = 0.137
-    f = sim.fluid
-    f.x[:, 0] += op.displacement()
-    xb, vb, rb, mb = op.imposed_state()
-    ref = concatenate([f, FluidParticles(xb, vb, rb, mb, op.all_ids())])
-    plain = RightHandSide(scene.kernel, scene.h, scene.pair_terms, scene.body_terms, scene.eos, scene.constants,
-                          walls=scene.walls, skin=scene.skin, dx=scene.dx)
-    plain.rebuild(ref.x, ref.v, ref.rho, ref.m)
-    d_ref, a_ref = np.zeros(ref.n), np.zeros((ref.n, 3))
-    plain(ref.x, ref.v, ref.rho, ref.m, d_ref, a_ref)
-    sim.rhs.rebuild(f.x, f.v, f.rho, f.m)
-    d, a = np.zeros(f.n), np.zeros((f.n, 3))
-    sim.rhs(f.x, f.v, f.rho, f.m, d, a)
-    np.testing.assert_allclose(a, a_ref[:f.n], rtol=0, atol=1e-9 * 9.81)
-    np.testing.assert_allclose(d, d_ref[:f.n], rtol=0, atol=1e-9)
+    f, d, a, d_ref, a_ref, _ = continued_fluid_pair(sim, scene, 0.137)
+    np.testing.assert_allclose(a, a_ref, rtol=0, atol=1e-9 * 9.81)
+    np.testing.assert_allclose(d, d_ref, rtol=0, atol=1e-9)
 
 
 @pytest.fixture(scope="module")

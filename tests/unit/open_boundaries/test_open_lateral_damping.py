@@ -1,19 +1,15 @@
 """Lateral damping strips along the side walls: the law across the strip, the scene keys, bad input."""
 import dataclasses
-from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 
-from open_testing import channel_scene
+from open_testing import CI_CASE, channel_scene, write_ci_case
 from shipwave.config import SceneError, load_scene
 from shipwave.scenes import build_scene
 from solver.open_boundaries import LateralDampingZone, OpenChannelSimulation
 from solver.particles import FluidParticles
 
-ROOT = Path(__file__).resolve().parents[3]
-CI_CASE = ROOT / "config" / "cases" / "open_channel_ci.yaml"
 
 
 def _particles(ys):
@@ -63,25 +59,17 @@ def test_open_boundaries_apply_the_outlet_zone_and_the_strips():
     assert inner.sum() > 0 and np.all(f.v[inner & ~in_outlet, 1] < 0.1)
 
 
-def _write(tmp_path, edit):
-    d = yaml.safe_load(CI_CASE.read_text())
-    edit(d)
-    p = tmp_path / "case.yaml"
-    p.write_text(yaml.safe_dump(d))
-    return p
-
-
 def test_scene_keys_default_to_no_strip_and_translate(tmp_path):
     assert build_scene(load_scene(CI_CASE)).channel.lateral_damping == ()
 
     def edit(d):
         d["open_boundaries"]["damping"].update(lateral_width=0.01, lateral_sides=["max"], sigma_max=7.0)
 
-    cfg = load_scene(_write(tmp_path, edit))
+    cfg = load_scene(write_ci_case(tmp_path, edit))
     (z,) = build_scene(cfg).channel.lateral_damping
     assert (z.side, z.y_wall, z.width, z.sigma_max) == ("max", 0.03, 0.01, 7.0)
     assert cfg.to_dict()["open_boundaries"]["damping"]["lateral_sides"] == ["max"]
-    both = build_scene(load_scene(_write(tmp_path, lambda d: d["open_boundaries"]["damping"].update(
+    both = build_scene(load_scene(write_ci_case(tmp_path, lambda d: d["open_boundaries"]["damping"].update(
         lateral_width=0.01)))).channel.lateral_damping
     assert [(z.side, z.y_wall) for z in both] == [("min", 0.0), ("max", 0.03)]
 
@@ -91,7 +79,7 @@ def test_scene_keys_default_to_no_strip_and_translate(tmp_path):
     ({"lateral_width": 0.03, "lateral_sides": ["max"]}, "open_boundaries.damping.lateral_width", "whole width"),
 ])
 def test_strips_covering_the_channel_name_file_and_key(tmp_path, update, key, words):
-    p = _write(tmp_path, lambda d: d["open_boundaries"]["damping"].update(update))
+    p = write_ci_case(tmp_path, lambda d: d["open_boundaries"]["damping"].update(update))
     with pytest.raises(SceneError) as err:
         build_scene(load_scene(p))
     msg = str(err.value)
@@ -104,7 +92,7 @@ def test_strips_covering_the_channel_name_file_and_key(tmp_path, update, key, wo
     ({"lateral_sides": []}, "open_boundaries.damping.lateral_sides"),
 ])
 def test_schema_errors_name_the_key(tmp_path, update, key):
-    p = _write(tmp_path, lambda d: d["open_boundaries"]["damping"].update(update))
+    p = write_ci_case(tmp_path, lambda d: d["open_boundaries"]["damping"].update(update))
     with pytest.raises(SceneError) as err:
         load_scene(p)
     assert str(p) in str(err.value) and key in str(err.value)

@@ -1,25 +1,14 @@
 """The ``open_boundaries.outflow.mode`` key: its default, the class it selects, and bad input."""
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
-import yaml
 
+from open_testing import CI_CASE, ROOT, write_ci_case
 from shipwave.config import SceneError, load_scene
 from shipwave.scenes import build_scene
 from solver.open_boundaries import FreeOutflow, HydrostaticOutflow, OpenChannel, RampedStream
 
-ROOT = Path(__file__).resolve().parents[3]
-CI_CASE = ROOT / "config" / "cases" / "open_channel_ci.yaml"
-
-
-def _write(tmp_path, edit):
-    d = yaml.safe_load(CI_CASE.read_text())
-    edit(d)
-    p = tmp_path / "case.yaml"
-    p.write_text(yaml.safe_dump(d))
-    return p
 
 
 @pytest.mark.parametrize("damping, mode, expected", [
@@ -35,7 +24,7 @@ def test_mode_default_and_choice(tmp_path, damping, mode, expected):
         if mode is not None:
             d["open_boundaries"]["outflow"]["mode"] = mode
 
-    cfg = load_scene(_write(tmp_path, edit))
+    cfg = load_scene(write_ci_case(tmp_path, edit))
     assert cfg.open_boundaries.outflow_mode == expected
     assert cfg.to_dict()["open_boundaries"]["outflow"]["mode"] == expected
     scene = build_scene(cfg)
@@ -57,7 +46,7 @@ def test_override_on_the_command_line_form():
 
 
 def test_unknown_mode_names_file_key_and_choices(tmp_path):
-    p = _write(tmp_path, lambda d: d["open_boundaries"]["outflow"].__setitem__("mode", "extrapolate"))
+    p = write_ci_case(tmp_path, lambda d: d["open_boundaries"]["outflow"].__setitem__("mode", "extrapolate"))
     with pytest.raises(SceneError) as err:
         load_scene(p)
     msg = str(err.value)
@@ -71,18 +60,18 @@ def test_free_mode_in_a_channel_too_short_for_its_mirrored_nodes(tmp_path):
         d["open_boundaries"]["outflow"]["length"] = 0.21  # mirrors reach 0.21 m + 3h upstream; channel 0.24 m
         d["domain"]["max"][0] = 0.5
 
-    p = _write(tmp_path, edit)
+    p = write_ci_case(tmp_path, edit)
     with pytest.raises(SceneError) as err:
         build_scene(load_scene(p))
     msg = str(err.value)
     assert str(p) in msg and "'open_boundaries.outflow.mode'" in msg and "mirrored" in msg and "Fix:" in msg
     # the same channel in hydrostatic mode is accepted: the check belongs to the free mode
-    p2 = _write(tmp_path, lambda d: (edit(d), d["open_boundaries"]["outflow"].__setitem__("mode", "hydrostatic")))
+    p2 = write_ci_case(tmp_path, lambda d: (edit(d), d["open_boundaries"]["outflow"].__setitem__("mode", "hydrostatic")))
     assert build_scene(load_scene(p2)).channel.outflow_mode == "hydrostatic"
 
 
 def test_cli_exit_code_2_for_an_unknown_mode(tmp_path):
-    p = _write(tmp_path, lambda d: d["open_boundaries"]["outflow"].__setitem__("mode", "frozen"))
+    p = write_ci_case(tmp_path, lambda d: d["open_boundaries"]["outflow"].__setitem__("mode", "frozen"))
     r = subprocess.run([sys.executable, "-m", "shipwave.cli", "run", str(p), "--out", str(tmp_path / "out")],
                        capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 2, r.stderr

@@ -7,34 +7,15 @@ the stream, the fluid rows of OpenRightHandSide must see the same sums.
 import numpy as np
 import pytest
 
-from open_testing import channel_scene
+from open_testing import channel_scene, continued_fluid_pair
 from solver.open_boundaries import OpenChannelSimulation
-from solver.particles import concatenate, FluidParticles
-from solver.rhs import RightHandSide
 
 
 def _pair(diffusion, t):
     scene = channel_scene(dx=0.01, depth_cells=12, length_cells=16, width_cells=3, froude=0.5, ramp_time=0.0,
                           diffusion=diffusion, damping=False)
     sim = OpenChannelSimulation(scene, t_end=1.0)
-    op = sim.open
-    op.time = t
-    S = op.displacement()
-    f = sim.fluid
-    f.x[:, 0] += S  # the fluid has moved with the stream like the buffers
-    xb, vb, rb, mb = op.imposed_state()
-    ref = concatenate([f, FluidParticles(xb, vb, rb, mb, op.all_ids())])
-    # the reference: the same terms and walls, every particle a fluid row
-    plain = RightHandSide(scene.kernel, scene.h, scene.pair_terms, scene.body_terms, scene.eos, scene.constants,
-                          walls=scene.walls, skin=scene.skin, dx=scene.dx)
-    plain.rebuild(ref.x, ref.v, ref.rho, ref.m)
-    d_ref, a_ref = np.zeros(ref.n), np.zeros((ref.n, 3))
-    plain(ref.x, ref.v, ref.rho, ref.m, d_ref, a_ref)
-    rhs = sim.rhs
-    rhs.rebuild(f.x, f.v, f.rho, f.m)
-    d, a = np.zeros(f.n), np.zeros((f.n, 3))
-    rhs(f.x, f.v, f.rho, f.m, d, a)
-    return scene, f, d, a, d_ref[:f.n], a_ref[:f.n], rhs
+    return (scene,) + continued_fluid_pair(sim, scene, t)
 
 
 @pytest.mark.parametrize("t", [0.0, 0.137])

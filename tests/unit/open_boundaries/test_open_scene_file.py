@@ -2,26 +2,15 @@
 import math
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
-import yaml
 
+from open_testing import CI_CASE, ROOT, write_ci_case
 from shipwave.config import SceneError, load_scene
 from shipwave.scenes import build_scene
 from solver import Scene
 from solver.open_boundaries import OpenChannelScene
 
-ROOT = Path(__file__).resolve().parents[3]
-CI_CASE = ROOT / "config" / "cases" / "open_channel_ci.yaml"
-
-
-def _write(tmp_path, edit):
-    d = yaml.safe_load(CI_CASE.read_text())
-    edit(d)
-    p = tmp_path / "case.yaml"
-    p.write_text(yaml.safe_dump(d))
-    return p
 
 
 def test_defaults_and_translation():
@@ -45,7 +34,7 @@ def test_default_damping_length_is_the_transverse_wavelength(tmp_path):
         d["open_boundaries"]["inflow"]["velocity"] = 0.3
         d["physics"]["u_max"] = 0.3
 
-    scene = build_scene(load_scene(_write(tmp_path, edit)))
+    scene = build_scene(load_scene(write_ci_case(tmp_path, edit)))
     assert scene.channel.x_out - scene.channel.damping.x_start == pytest.approx(2 * math.pi * 0.09 / 9.81)
 
 
@@ -53,8 +42,8 @@ def test_absent_key_is_a_closed_scene(tmp_path):
     def edit(d):
         del d["open_boundaries"]
 
-    scene = build_scene(load_scene(_write(tmp_path, edit)))
-    assert type(scene) is Scene and "open_boundaries" not in load_scene(_write(tmp_path, edit)).to_dict()
+    scene = build_scene(load_scene(write_ci_case(tmp_path, edit)))
+    assert type(scene) is Scene and "open_boundaries" not in load_scene(write_ci_case(tmp_path, edit)).to_dict()
 
 
 @pytest.mark.parametrize("edit, key, words", [
@@ -73,7 +62,7 @@ def test_absent_key_is_a_closed_scene(tmp_path):
      "shorter than the kernel support"),
 ])
 def test_bad_channels_name_file_key_and_fix(tmp_path, edit, key, words):
-    p = _write(tmp_path, edit)
+    p = write_ci_case(tmp_path, edit)
     with pytest.raises(SceneError) as err:
         build_scene(load_scene(p))
     msg = str(err.value)
@@ -87,12 +76,12 @@ def test_bad_channels_name_file_key_and_fix(tmp_path, edit, key, words):
 ])
 def test_schema_errors(tmp_path, edit, key):
     with pytest.raises(SceneError) as err:
-        load_scene(_write(tmp_path, edit))
+        load_scene(write_ci_case(tmp_path, edit))
     assert key in str(err.value)
 
 
 def test_cli_exit_code_2_for_a_bad_channel(tmp_path):
-    p = _write(tmp_path, lambda d: d["walls"].append({"axis": "x", "side": "max"}))
+    p = write_ci_case(tmp_path, lambda d: d["walls"].append({"axis": "x", "side": "max"}))
     r = subprocess.run([sys.executable, "-m", "shipwave.cli", "run", str(p), "--out", str(tmp_path / "out")],
                        capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 2, r.stderr

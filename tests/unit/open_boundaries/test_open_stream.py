@@ -1,7 +1,6 @@
 """The ramped stream: U(t), its derivative and its integral against quadrature and finite differences."""
 import math
 
-import numpy as np
 import pytest
 from scipy.integrate import quad
 
