@@ -134,11 +134,10 @@ class OpenBoundaries:
         x = fluid.x[:, 0]
         out = x >= ch.x_out
         back = x < ch.x_in - self.length
-        if out.any():
-            self.outflow.admit_rows(fluid.x[out], fluid.v[out], fluid.rho[out], fluid.m[out], fluid.id[out], self.time)
-        entered = self.inflow.take_crossed(S, U)
-        created = self.inflow.create(S, self.ids)
-        deleted, _ = self.outflow.expire(self.time)
+        self._admit_crossed(fluid, out)
+        entered = self._keep_entered(self.inflow.take_crossed(S, U))
+        created = self._counted_here(self.inflow.create(S, self.ids))
+        deleted = self._counted_here(self.outflow.expire(self.time)[0])
         new = apply_count_changes(fluid, out | back, entered)
         step = {"created": created, "deleted": deleted + int(back.sum()), "entered": entered.n,
                 "left": int(out.sum()), "backflow": int(back.sum())}
@@ -149,6 +148,20 @@ class OpenBoundaries:
             self.mass_out += float(fluid.m[out].sum() + fluid.m[back].sum())
         self.last_update = step
         return new
+
+    # hooks of a distributed replica (solver.parallel.open_channel); serially the identity
+    def _admit_crossed(self, fluid, out) -> None:
+        """The fluid rows ``out`` (past the outlet) become outflow rows."""
+        if out.any():
+            self.outflow.admit_rows(fluid.x[out], fluid.v[out], fluid.rho[out], fluid.m[out], fluid.id[out], self.time)
+
+    def _keep_entered(self, entered):
+        """The converted inflow particles this state's fluid takes."""
+        return entered
+
+    def _counted_here(self, n: int) -> int:
+        """The count of an event of the buffers themselves (planes created, rows expired) as counted here."""
+        return n
 
     # ------------------------------------------------------------------ imposed rows
     def imposed_state(self, t=None):

@@ -65,15 +65,8 @@ class OpenRightHandSide(RightHandSide):
         t0 = time.perf_counter()
         n = x_fluid.shape[0]
         reach = self.radius + self.skin
-        op = self.open
-        xb, _, _, _ = op.imposed_state()
-        self._buf_build = xb  # buffer positions at the build (max_displacement)
         self.n_ghost = self.walls.select(x_fluid, reach) if self.walls is not None else 0
-        self.n_buffer = xb.shape[0]
-        if self.buffer_walls is not None:
-            self.n_buffer_ghost = self.buffer_walls.select(xb, reach)
-            self.buffer_walls.parent += n + self.n_ghost  # parents are rows of the buffer block
-        self._allocate(n, self.n_ghost + self.n_buffer + self.n_buffer_ghost)
+        self._allocate(n, self.n_ghost + self._imposed_rows(n, reach))
         self._load(x_fluid, v, rho, m)
         if self.table is not None:
             width = int(self.table.count.max() * 1.05) + 8
@@ -84,6 +77,17 @@ class OpenRightHandSide(RightHandSide):
             self.bodies.rebuild(self.x[:n], self.x)
         self.x_build = x_fluid.copy()
         self.timers["neighbours"] += time.perf_counter() - t0
+
+    def _imposed_rows(self, n_rows, reach) -> int:
+        """Choose the buffer rows and their mirror ghosts at ``open.time`` for a build over ``n_rows``
+        fluid rows (whose ghosts, ``n_ghost``, are already chosen); returns the rows they take."""
+        xb, _, _, _ = self.open.imposed_state()
+        self._buf_build = xb  # buffer positions at the build (max_displacement)
+        self.n_buffer = xb.shape[0]
+        if self.buffer_walls is not None:
+            self.n_buffer_ghost = self.buffer_walls.select(xb, reach)
+            self.buffer_walls.parent += n_rows + self.n_ghost  # parents are rows of the buffer block
+        return self.n_buffer + self.n_buffer_ghost
 
     def max_displacement(self, x_fluid) -> float:
         """Largest displacement since the rebuild of a fluid row or of a buffer row (at ``open.time``)."""
@@ -108,6 +112,11 @@ class OpenRightHandSide(RightHandSide):
     # ------------------------------------------------------------------ stage state
     def _load(self, x, v, rho, m):
         super()._load(x, v, rho, m)  # fluid rows and their ghosts
+        self._load_imposed()
+
+    def _load_imposed(self) -> None:
+        """The buffer rows' imposed state at ``open.time`` and their ghosts (after the fluid rows'), and
+        the ramp's frame acceleration in the Gravity term."""
         op = self.open
         t = op.time
         if self._g_slot is not None:  # frame acceleration of the ramp as effective gravity

@@ -67,7 +67,7 @@ class OpenChannelSimulation(Simulation):
     def _fields(self, fluid=None) -> dict:
         """Snapshots hold the fluid (kind 0) followed by the buffer particles (kind 2) at the current time."""
         out = super()._fields(fluid)
-        if fluid is not None:  # the last-good state: the buffers are not kept for it
+        if fluid is not None or out is None:  # the last-good state (no buffers kept), or not the writing rank
             return out
         xb, vb, rb, _ = self.open.imposed_state(self.time)
         nb = xb.shape[0]

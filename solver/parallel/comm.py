@@ -110,3 +110,14 @@ def alltoallv_rows(comm, rows: np.ndarray, dest: np.ndarray) -> np.ndarray:
     rdisp = np.concatenate(([0], np.cumsum(rcount)[:-1])) * width
     comm.Alltoallv([send, (scount * width, sdisp), MPI.DOUBLE], [recv, (rcount * width, rdisp), MPI.DOUBLE])
     return recv
+
+
+def allgather_rows(comm, rows: np.ndarray) -> np.ndarray:
+    """Every rank's rows of a 2D float64 array, concatenated in rank order, on every rank."""
+    rows = np.ascontiguousarray(rows, dtype=np.float64)
+    width = rows.shape[1]
+    counts = np.array(comm.allgather(rows.shape[0]), dtype=np.int64)
+    out = np.empty((int(counts.sum()), width), dtype=np.float64)
+    disp = np.concatenate(([0], np.cumsum(counts)[:-1])) * width
+    comm.Allgatherv(rows, [out, (counts * width, disp), MPI.DOUBLE])
+    return out

@@ -49,7 +49,8 @@ def mpi_main(body):
 
 
 def simulation_factory(halo=None, rebalance_threshold=0.1):
-    """A ``Simulation``-compatible constructor that builds the distributed driver on COMM_WORLD.
+    """A ``Simulation``-compatible constructor that builds the distributed driver on COMM_WORLD
+    (:mod:`.open_channel`'s for a scene with open boundaries).
 
     ``halo=None`` chooses: ``'wide'`` when the scene has boundary-integral bodies (their wall
     pressures need the fluid within 2R), else ``'narrow'`` -- measured faster on the 200k dam break
@@ -60,7 +61,9 @@ def simulation_factory(halo=None, rebalance_threshold=0.1):
 
     def make(scene, t_end, **kwargs):
         mode = halo or ("wide" if getattr(scene, "bodies", None) is not None else "narrow")
-        return DistributedSimulation(scene, t_end, world(), halo=mode, rebalance_threshold=rebalance_threshold,
-                                     **kwargs)
+        cls = DistributedSimulation
+        if getattr(scene, "channel", None) is not None:  # open boundaries: buffers replicated on every rank
+            from .open_channel import DistributedOpenChannelSimulation as cls
+        return cls(scene, t_end, comm=world(), halo=mode, rebalance_threshold=rebalance_threshold, **kwargs)
 
     return make

@@ -109,7 +109,7 @@ class DistributedRightHandSide(RightHandSide):
         self.n_dest1 = n + (halo.n_inner if self.halo_cells == 2 else 0)
         self.n_ghost = self.walls.select(x_all, reach) if self.walls is not None else 0
         self.n_ghost_owned = int((self.walls.parent < n).sum()) if self.walls is not None else 0
-        self._allocate(nf, self.n_ghost)
+        self._allocate(nf, self.n_ghost + self._imposed_rows(nf, reach))
         self.m_all = rest[:, 4].copy()
         self.x[:nf] = x_all
         self.v[:nf] = rest[:, 0:3]
@@ -131,6 +131,10 @@ class DistributedRightHandSide(RightHandSide):
             self.bodies.rebuild(self.x[:n], self.x)
         self.x_build = x_owned.copy()
         self.timers["neighbours"] += time.perf_counter() - t0
+
+    def _imposed_rows(self, n_rows, reach) -> int:
+        """Source rows after the ghosts that no rank owns (none here; open channels: the buffers)."""
+        return 0
 
     def _check_reach(self, lo, hi, w):
         """The halo must come from the two adjacent slabs only: the slab beyond a neighbour must lie

@@ -77,6 +77,8 @@ class DistributedSimulation(Simulation):
         (tests start from unbalanced cuts to exercise the rebalancing)
     """
 
+    rhs_class = DistributedRightHandSide  #: the serial right-hand side is adopted into this class
+
     def __init__(self, scene, t_end, comm, halo="wide", rebalance_threshold=0.1, out_dir=None, cuts=None,
                  **kwargs):
         self.comm = comm
@@ -100,7 +102,7 @@ class DistributedSimulation(Simulation):
         sel = np.nonzero(mine)[0]
         f = self.fluid
         self.fluid = type(f)(f.x[sel].copy(), f.v[sel].copy(), f.rho[sel].copy(), f.m[sel].copy(), f.id[sel].copy())
-        self.rhs = DistributedRightHandSide.adopt(self.rhs, comm, self.decomposition, halo)
+        self.rhs = self.rhs_class.adopt(self.rhs, comm, self.decomposition, halo)
         self.rebalance_threshold = float(rebalance_threshold)
         self.migrated = 0  # particles that changed rank by crossing a border (all ranks)
         self.rebalances = 0

@@ -98,7 +98,7 @@ def test_hull_rule_meshes_the_body_for_each_scale_and_the_run_reads_it(tmp_path)
     res = snakemake(tmp_path, "-n", "-p", "-c1", config=cfg)
     assert res.returncode == 0, res.stderr[-3000:]
     assert {"hull", "run"} <= {r for r, _ in planned_jobs(res.stdout)}
-    assert ("shipwave hull --ruled --ruled-length 20 --scene " + str(REPO / "config" / "cases" / "break1.yaml")
+    assert ("shipwave hull --ruled --ruled-length 10 --scene " + str(REPO / "config" / "cases" / "break1.yaml")
             + " --scene-scale 5 --out results/break1/5/hull/ruled_wall.h5") in res.stdout
     assert f"--set bodies.0.file={tmp_path.resolve()}/results/break1/5/hull/ruled_wall.h5" in res.stdout
     # the hull job itself (about a second): elements of 0.5 h of the run at scale 5 (h = 1.33 * 0.2 m)

@@ -1,0 +1,79 @@
+"""An open channel under ``mpiexec``: inflow, outflow and damping on slabs give the serial run.
+
+``config/cases/open_channel_ci.yaml`` for 0.3 s (one flow-through: every particle of the initial fill
+has crossed the outlet or been replaced from the inflow buffer) on 1 rank (the serial code path), 2
+and 3 ranks.  Every snapshot must hold the same particle ids with the same kinds (fluid, buffer) and
+positions to 1e-10 relative, and the open-channel diagnostics (counts, masses through the inlet and
+outlet, the damped count) must be the serial ones: each converted or deleted particle counted once
+over the ranks.  The ranks' counts shift as the flow moves through (rebalancing) and particles cross
+the slab borders (migration): both must have happened, or the test would not test them.
+"""
+import json
+import sys
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+from mpi_testing import REPO, run_mpi
+
+SCENE = REPO / "config" / "cases" / "open_channel_ci.yaml"
+SHIPWAVE = [sys.executable, "-m", "shipwave.cli"]
+RUN = ["run", SCENE, "--t-end", "0.3", "--threads", "1", "--quiet", "--set", "run.snapshot_interval=0.1"]
+OPEN_COLUMNS = ("n_fluid", "n_inflow_buffer", "n_outflow_buffer", "created", "deleted", "entered", "left",
+                "backflow", "n_damped")
+
+
+def _snapshots(out: Path):
+    snaps = []
+    for f in sorted((out / "snapshots").glob("particles_*.h5")):
+        with h5py.File(f) as h:
+            o = np.argsort(h["id"][:], kind="stable")
+            snaps.append({"time": float(h.attrs["time"]), **{k: h[k][:][o] for k in ("id", "kind", "position")}})
+    return snaps
+
+
+def _diagnostics(out: Path):
+    return np.genfromtxt(out / "diagnostics.csv", delimiter=",", names=True, skip_header=1)
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    base = tmp_path_factory.mktemp("open_mpi")
+    out = {}
+    for n in (1, 2, 3):
+        out[n] = base / f"r{n}"
+        r = run_mpi(n, [*SHIPWAVE, *RUN, "--out", out[n]], timeout=300)
+        assert r.returncode == 0, f"{n} ranks: {r.stdout}\n{r.stderr}"
+    return out
+
+
+@pytest.mark.parametrize("ranks", [2, 3])
+def test_open_channel_on_ranks_is_the_serial_run(runs, ranks):
+    serial, par = _snapshots(runs[1]), _snapshots(runs[ranks])
+    assert len(serial) == len(par) == 4
+    for a, b in zip(serial, par):
+        assert a["time"] == b["time"]
+        assert np.array_equal(a["id"], b["id"]) and np.array_equal(a["kind"], b["kind"]), a["time"]
+        d = np.abs(a["position"] - b["position"]).max() / np.abs(a["position"]).max()
+        assert d < 1e-10, (a["time"], d)
+    # the flow went through: the last snapshot's fluid ids are not those of the first
+    assert not np.isin(serial[-1]["id"][serial[-1]["kind"] == 0], serial[0]["id"]).all()
+    d1, d2 = _diagnostics(runs[1]), _diagnostics(runs[ranks])
+    assert d1.shape == d2.shape
+    for col in OPEN_COLUMNS:
+        np.testing.assert_array_equal(d2[col], d1[col], err_msg=col)
+    for col in ("mass_in", "mass_out", "mass", "total_energy"):
+        np.testing.assert_allclose(d2[col], d1[col], rtol=1e-10, atol=1e-14, err_msg=col)
+    assert d1["entered"][-1] > 0 and d1["left"][-1] > 0 and d1["created"][-1] > 0 and d1["deleted"][-1] > 0
+    par_rec = json.loads((runs[ranks] / "run.json").read_text())["parallel"]
+    assert par_rec["ranks"] == ranks and par_rec["migrated_particles"] > 0 and par_rec["rebalances"] >= 1, par_rec
+
+
+def test_free_outflow_under_mpiexec_is_refused_with_the_key(tmp_path):
+    r = run_mpi(2, [*SHIPWAVE, *RUN, "--out", tmp_path / "o", "--set", "open_boundaries.outflow.mode=free"],
+                timeout=120)
+    assert r.returncode == 2, (r.stdout, r.stderr)
+    assert "open_boundaries.outflow.mode" in r.stderr and "Fix:" in r.stderr and "Traceback" not in r.stderr, r.stderr
+    assert not (tmp_path / "o" / "run.json").exists()
