@@ -57,7 +57,7 @@ properties:
             required: [args]
             additionalProperties: false
             properties:
-              args: {type: string, description: "e.g. --ruled --ruled-length 20 (no --out, --scene, --element-size)"}
+              args: {type: string, description: "e.g. --ruled --ruled-length 10 (no --out, --scene, --element-size)"}
         threads: {type: integer, minimum: 1}
         mpi_tasks: {type: integer, minimum: 1}
         extract:

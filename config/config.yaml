@@ -45,7 +45,7 @@ cases:
     scene: config/cases/break1.yaml
     scales: [1]
     hulls:             # the ruled wall meshed for each scale (rule hull: shipwave hull --scene --scene-scale)
-      ruled_wall: {args: "--ruled --ruled-length 20"}
+      ruled_wall: {args: "--ruled --ruled-length 10"}
 
   break2:
     enabled: false
@@ -53,7 +53,7 @@ cases:
     scene: config/cases/break2.yaml
     scales: [1]
     hulls:             # the ruled wall meshed for each scale (rule hull: shipwave hull --scene --scene-scale)
-      ruled_wall: {args: "--ruled --ruled-length 20"}
+      ruled_wall: {args: "--ruled --ruled-length 10"}
 
   spheric_test2:       # SPHERIC Test 2 (Kleefsman 2005): 3D dam break on a box, gauges and pressures
     # Not in the default campaign: at scale 3 (dx 0.06 m, 2880 particles) the experiment's 6 s took 142 s

@@ -6,31 +6,44 @@
 # alpha = (5, 0, t), beta = (5 + L, sqrt(2)/2 t + L/4, sqrt(2)/2 t); ~4e6 particles at dx = 0.04.
 #
 # RECONSTRUCTION (the seed gives neither L nor the channel size; chosen here):
-# * L = 20 m: the wall's foot moves from y = 0 at x = 5 to y = L/4 = 5 m at x = 25 (a 14 deg
-#   "bow" half-angle at the bed), its top (t = 5) leans out to y = 8.5 m at z = 3.54 m.
-# * channel x in [0, 25] m (inlet 5 m upstream of the wall, outlet at the wall's end), width
-#   12 m (free-slip mirror wall at y = 12, 3.5 m beyond the wall's top edge), free-slip bed
-#   z = 0 and right wall y = 0 upstream of the ruled surface (mirror walls: "solid walls" of the
-#   seed, taken free-slip as everywhere in this solver).
-# * fluid volume at t = 0: 25 x 12 x 1 m minus the wedge behind the wall (~52 m^3) ~ 248 m^3,
-#   i.e. 3.8e6 particles at dx = 0.04 (seed: 4e6; 3.1e7 at dx = 0.02, seed: 3.2e7).
+# * the seed's flow reaches "a steady state" at t = 18 sqrt(H/g), so the channel must pass the inflow
+#   discharge: the throat at the wall's end is W - L/4 wide at the bed and narrows upwards (the wall
+#   leans in at 45 deg), and a frictionless section at the inflow's specific energy E = H + U^2/2g
+#   = 3 m passes at most q_c = sqrt(g) (2E/3)^(3/2) = 8.86 m^2/s, against U H = 6.26 m^2/s per metre
+#   of inflow width: the throat must keep more than 71 % of the width.  The first reconstruction
+#   (L = 20 m, W = 12 m, throat 7 m) was choked: out/in mass flux 0.85 at every resolution, no
+#   steady state (docs/validation.md, Break1).  With ~4e6 particles at dx = 0.04 (Table I) as the
+#   second constraint, (5 + L) W - L^2/8 = 256 m^3:
+# * L = 10 m: the wall's foot moves from y = 0 at x = 5 to y = L/4 = 2.5 m at x = 15 (a 14 deg
+#   "bow" half-angle at the bed, set by the seed's beta and independent of L), its top (t = 5)
+#   leans out to y = 6 m at z = 3.54 m.
+# * channel x in [0, 15] m (inlet 5 m upstream of the wall, outlet at the wall's end), width
+#   18 m (free-slip mirror wall at y = 18), free-slip bed z = 0 and right wall y = 0 upstream of the
+#   ruled surface (mirror walls: "solid walls" of the seed, taken free-slip as everywhere here).
+#   Throat 15.5 m at the bed: Q_c / Q = 1.13 with the leaning wall.  The oblique front from the
+#   wall's leading edge (about 48 deg to the stream at Fn = 2 and a 14 deg deflection) reaches the
+#   far wall at x = 5 + 0.9 W = 21 m, past the outlet: no reflected front inside the channel.
+#   Measured at dx = 1/3: out/in 0.970 for 4 < t <= 5.75 s (L = 8, W = 21: 0.981; L = 20, W = 12: 0.844).
+# * fluid volume at t = 0: 15 x 18 x 1 m minus the wedge behind the wall (12.5 m^3) = 257.5 m^3,
+#   i.e. 4.0e6 particles at dx = 0.04 (seed: 4e6) and 3.2e7 at dx = 0.02 (seed: 3.2e7).
 # * no damping zone (the seed mentions none; the default 2 pi U^2/g = 25 m would cover the whole
-#   channel); outflow buffer at x = 25 (free outflow).
-# * start-up ramp 1 s = 0.25 flow-throughs (not given in the seed); t_end = 18 sqrt(H/g) = 5.75 s,
-#   the time of the seed's Figures 7-9.
+#   channel); outflow buffer at x = 15 (hydrostatic outflow, below).
+# * start-up ramp 1 s (not given in the seed); t_end = 18 sqrt(H/g) = 5.75 s, the time of the
+#   seed's Figures 7-9 (2.7 flow-throughs after the ramp).
 #
-# The wall is a shipwave-hull file, results/hull/ruled_L20.h5; generate it with an element size
-# <= 0.5 h of the run, e.g. for --scale 8.3333333333 (dx = 1/3 m, h = 0.443 m; docs/validation.md):
-#   shipwave hull --ruled --ruled-length 20 --element-size 0.21 --out results/hull/ruled_L20.h5
-# (--scale 6.25, dx = 0.25 m: --element-size 0.16).  --scale must keep H / dx = 1 m / dx an integer.
-# (at the seed's dx = 0.04: --element-size 0.026, ~7e5 elements).
+# The wall is a shipwave-hull file, results/hull/ruled_L10.h5; its elements must be <= 0.5 h of the
+# run (shipwave run refuses edges > h).  The pipeline meshes it per scale (config/config.yaml
+# `hulls:`); by hand, e.g. for --scale 8.3333333333 (dx = 1/3 m, h = 0.443 m; docs/validation.md):
+#   shipwave hull --ruled --ruled-length 10 --element-size 0.21 --out results/hull/ruled_L10.h5
+# or for any scale: shipwave hull --ruled --ruled-length 10 --scene config/cases/break1.yaml
+#   --scene-scale S --out results/hull/ruled_L10.h5.  --scale must keep H / dx = 1 m / dx an integer.
 
 name: break1
-description: "Seed Break1: Fn_H = 2 stream along a flared ruled wall (L = 20 m reconstruction), dx = 0.04"
+description: "Seed Break1: Fn_H = 2 stream along a flared ruled wall (L = 10 m, W = 18 m reconstruction), dx = 0.04"
 
 domain:
   min: [-2.6, 0.0, 0.0]            # the inflow buffer: 6 planes + 1 dx upstream of x = 0 at dx <= 1/3
-  max: [27.4, 12.0, 6.0]           # the outflow buffer past x = 25; room above for the splash-up
+  max: [17.4, 18.0, 6.0]           # the outflow buffer past x = 15; room above for the splash-up
 
 walls:
   - {axis: y, side: min}           # right wall upstream of the ruled surface
@@ -38,15 +51,15 @@ walls:
   - {axis: z, side: min}           # bed
 
 fluid:
-  - box: {min: [0.0, 0.0, 0.0], max: [25.0, 12.0, 1.0]}   # the fill behind the ruled wall is removed
+  - box: {min: [0.0, 0.0, 0.0], max: [15.0, 18.0, 1.0]}   # the fill behind the ruled wall is removed
 
 bodies:
-  - {name: ruled_wall, file: ../../results/hull/ruled_L20.h5}   # see the generation command above
+  - {name: ruled_wall, file: ../../results/hull/ruled_L10.h5}   # see the generation command above
 
 open_boundaries:
   inflow: {position: 0.0, velocity: 6.264, depth: 1.0, ramp_time: 1.0}
-  outflow: {position: 25.0, mode: hydrostatic}   # mode free (extrapolated state) was measured to stagnate
-                                   #   at this choked outlet after t = 6 s (docs/validation.md, Break1)
+  outflow: {position: 15.0, mode: hydrostatic}   # mode free (extrapolated state) was measured to stagnate
+                                   #   at the choked outlet of the first (L = 20 m) reconstruction
   damping: {length: 0.0}           # free outflow, no damping zone
 
 physics:

@@ -31,7 +31,23 @@ import numpy as np
 
 SEED_TABLE_I = {"Break1": {"H_pj": 0.5, "N_part": 4e6, "H_pj_over_dx": 12.5, "dx": 0.04},
                 "Break2": {"H_pj": 0.5, "N_part": 32e6, "H_pj_over_dx": 25.0, "dx": 0.02}}
-H, WALL_X = 1.0, (5.0, 25.0)
+H = 1.0
+WALL_START = 5.0  #: m, x of the ruled wall's leading edge alpha(t) (seed §III)
+
+
+def geometry(rec):
+    """The channel of a run from its run.json: the wall from x = 5 m to the outlet (the case files put
+    the outlet at the wall's end, x = 5 + L) and the channel width (the fluid block's y extent)."""
+    cfg = rec.get("scene_config", {})
+    x_out = float(cfg["open_boundaries"]["outflow"]["position"])
+    width = float(cfg["fluid"][0]["box"]["max"][1])
+    return {"wall": (WALL_START, x_out), "length": x_out - WALL_START, "x_out": x_out, "width": width}
+
+
+def flux_sections(geo):
+    """x of the flux sections [m]: upstream of the wall, four along it, and 0.5 m before the outlet."""
+    w0, w1 = geo["wall"]
+    return (2.5, *(w0 + (w1 - w0) * f for f in (0.125, 0.375, 0.625, 0.875)), w1 - 0.5)
 T_BALANCE = 4.0  #: s; the mass balance is measured after the start-up (ramp 1 s, ~0.6 flow-through more)
 
 
@@ -46,10 +62,10 @@ def read_snapshots(run):
     return out
 
 
-def jet_height(x, dx):
+def jet_height(x, dx, geo):
     """(H_pj [m], x of its section [m]) of one snapshot, by the air-gap rule of the module docstring."""
     best, where = 0.0, None
-    for xc in np.arange(WALL_X[0], WALL_X[1], 2 * dx):
+    for xc in np.arange(*geo["wall"], 2 * dx):
         sec = x[np.abs(x[:, 0] - xc) < dx]
         if sec.shape[0] == 0:
             continue
@@ -70,8 +86,8 @@ def jet_height(x, dx):
     return best, where
 
 
-def crest_height(x):
-    on = (x[:, 0] >= WALL_X[0]) & (x[:, 0] <= WALL_X[1])
+def crest_height(x, geo):
+    on = (x[:, 0] >= geo["wall"][0]) & (x[:, 0] <= geo["wall"][1])
     return float(x[on, 2].max() - H) if on.any() else 0.0
 
 
@@ -95,7 +111,7 @@ def mass_balance(run, t_from=T_BALANCE, t_to=np.inf):
             "balance_to_s": float(min(t_to, t[-1]))}
 
 
-def outlet_depth(snaps, dx, x_out=WALL_X[1], t_from=T_BALANCE, t_to=np.inf):
+def outlet_depth(snaps, dx, x_out, t_from=T_BALANCE, t_to=np.inf):
     """Time-mean over the snapshots with t_from < t <= t_to of the mean, over the wet 1 dx columns in y
     of the strip [x_out - 3 dx, x_out), of the column's highest particle z + dx/2 [m]."""
     out = []
@@ -110,10 +126,7 @@ def outlet_depth(snaps, dx, x_out=WALL_X[1], t_from=T_BALANCE, t_to=np.inf):
     return float(np.mean(out)) if out else float("nan")
 
 
-SECTIONS = (2.5, 7.5, 12.5, 17.5, 22.5, 24.5)  #: m, the x of the flux sections (slabs 1 m thick)
-
-
-def section_fluxes(run, dx, rho0=1000.0, t_from=T_BALANCE, t_to=np.inf, sections=SECTIONS, slab=1.0):
+def section_fluxes(run, dx, sections, rho0=1000.0, t_from=T_BALANCE, t_to=np.inf, slab=1.0):
     """Time-mean over the snapshots with t_from < t <= t_to of the mass flux through x = const [kg/s]:
     sum over the fluid in a slab of rho0 dx^3 u_x / slab (the particle mass taken as rho0 dx^3,
     within 0.3 % of the lattice masses; snapshots do not store masses)."""
@@ -138,11 +151,13 @@ def analyse(label, run, window=(T_BALANCE, np.inf)):
     rec = json.loads((Path(run) / "run.json").read_text())
     scene = rec["scene"]
     dx = scene["dx"]
+    geo = geometry(rec)
     snaps = read_snapshots(run)
     rows = []
     for t, x in snaps:
-        hpj, xs = jet_height(x, dx)
-        rows.append({"time": t, "H_pj": hpj, "x_section": xs, "crest": crest_height(x), "n_fluid": int(x.shape[0])})
+        hpj, xs = jet_height(x, dx, geo)
+        rows.append({"time": t, "H_pj": hpj, "x_section": xs, "crest": crest_height(x, geo),
+                     "n_fluid": int(x.shape[0])})
     k = int(np.argmax([r["H_pj"] for r in rows])) if any(r["H_pj"] > 0 for r in rows) else \
         int(np.argmax([r["crest"] for r in rows]))
     n_max = max(r["n_fluid"] for r in rows)
@@ -151,8 +166,8 @@ def analyse(label, run, window=(T_BALANCE, np.inf)):
     mode = (ob.get("outflow") or {}).get("mode") or "hydrostatic"
     return {
         "outflow_mode": mode, **mass_balance(run, *window),
-        "outlet_depth_m": outlet_depth(snaps, dx, WALL_X[1], *window),
-        "section_flux_kg_s": section_fluxes(run, dx, 1000.0, *window),
+        "outlet_depth_m": outlet_depth(snaps, dx, geo["x_out"], *window),
+        "section_flux_kg_s": section_fluxes(run, dx, flux_sections(geo), 1000.0, *window), "geometry": geo,
         "label": label, "run": str(run), "status": rec.get("status"), "dx": dx, "scale": rec.get("scene_config", {})
         .get("provenance", {}).get("scale"), "wall_time_s": rec.get("wall_time_s"), "steps": rec.get("steps"),
         "t_end": rows[-1]["time"], "N_part_max": n_max, "H_pj": max(r["H_pj"] for r in rows),
@@ -172,15 +187,17 @@ def plot_cut(label, res, snaps, path):
     dx = res["dx"]
     xs = res["series"][k]["x_section"]
     if xs is None:  # no overturning: the section of the highest crest
-        on = (x[:, 0] >= WALL_X[0]) & (x[:, 0] <= WALL_X[1])
+        geo = res["geometry"]
+        on = (x[:, 0] >= geo["wall"][0]) & (x[:, 0] <= geo["wall"][1])
         xs = float(x[on][np.argmax(x[on, 2]), 0])
     sec = x[np.abs(x[:, 0] - xs) < dx]
     fig, ax = plt.subplots(figsize=(8, 3.5))
     ax.scatter(sec[:, 1], sec[:, 2], s=6)
-    u = 1.0 - (xs - 5.0) / 20.0
+    L = res["geometry"]["length"]
+    u = 1.0 - (xs - WALL_START) / L  # S(t, u) = u alpha(t) + (1 - u) beta(t) at this x
     tt = np.linspace(0.0, 5.0, 50)
     if 0.0 <= u <= 1.0:
-        ax.plot((1 - u) * (tt / np.sqrt(2) + 5.0), u * tt + (1 - u) * tt / np.sqrt(2), "k-", lw=1, label="ruled wall")
+        ax.plot((1 - u) * (tt / np.sqrt(2) + L / 4), u * tt + (1 - u) * tt / np.sqrt(2), "k-", lw=1, label="ruled wall")
     ax.set_aspect("equal"); ax.set_xlabel("y [m]"); ax.set_ylabel("z [m]"); ax.set_ylim(0, 3.5); ax.legend()
     ax.set_title(f"{label}: section x = {xs:.2f} m at t = {t:.2f} s (dx = {dx:g} m)")
     fig.tight_layout()
@@ -199,7 +216,8 @@ def plot_elevation(label, res, snaps, path):
     b = 2 * dx
     ix = np.floor((x[:, 0] - 0.0) / b).astype(int)
     iy = np.floor(x[:, 1] / b).astype(int)
-    nx, ny = int(25.0 / b) + 1, int(12.0 / b) + 1
+    geo = res["geometry"]
+    nx, ny = int(geo["x_out"] / b) + 1, int(geo["width"] / b) + 1
     eta = np.full((nx, ny), np.nan)
     ok = (ix >= 0) & (ix < nx) & (iy >= 0) & (iy < ny)
     np.fmax.at(eta, (ix[ok], iy[ok]), x[ok, 2] + 0.5 * dx - H)
@@ -265,11 +283,12 @@ def main(argv=None):
                    f"(t_end = {r['time_end']:.2f} s) | "
                    f"{r['mass_flux_in_kg_s'] / 1e3:.1f} / {r['mass_flux_out_kg_s'] / 1e3:.1f} | "
                    f"{r['mass_flux_out_over_in']:.3f} | {r['outlet_depth_m']:.2f} |")
-    bal += ["", f"Mass flux through sections x = const, time mean over the snapshots with {w} [t/s]:", "",
-            "| run | " + " | ".join(f"x = {xc:g} m" for xc in SECTIONS) + " |", "|---|" + "---|" * len(SECTIONS)]
+    bal += ["", f"Mass flux through sections x = const (1 m slabs), time mean over the snapshots with {w}: "
+            "x [m] = flux [t/s]", ""]
     for r in results:
-        bal.append(f"| {r['label']} | " + " | ".join(f"{r['section_flux_kg_s'][f'{xc:g}'] / 1e3:.1f}"
-                                                     for xc in SECTIONS) + " |")
+        g = r["geometry"]
+        bal.append(f"* {r['label']} (wall L = {g['length']:g} m, width {g['width']:g} m): " + ", ".join(
+            f"{xc} = {v / 1e3:.1f}" for xc, v in r["section_flux_kg_s"].items()))
     write_text_atomic(out / "balance.md", "\n".join(bal) + "\n")
     write_json_atomic(out / "metrics.json", results)
     print(md)
