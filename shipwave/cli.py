@@ -87,16 +87,8 @@ def run_scene(cfg, out, quiet=False):
     except SceneError as exc:  # problems only the translation can see (bodies, open boundaries)
         print(f"shipwave: {exc}", file=sys.stderr)
         raise SystemExit(2)
-    if getattr(scene, "channel", None) is not None and mpi_world_size() > 1:
-        from solver.parallel.open_channel import DISTRIBUTED_OUTFLOW_MODES
-
-        if scene.channel.outflow_mode not in DISTRIBUTED_OUTFLOW_MODES:
-            print(f"shipwave: {cfg.source}: key 'open_boundaries.outflow.mode' is "
-                  f"{scene.channel.outflow_mode!r}, which does not run under mpiexec (its extrapolation needs "
-                  f"the fluid next to the outlet on every rank). Fix: set the mode to "
-                  f"{' or '.join(DISTRIBUTED_OUTFLOW_MODES)}, or run without mpiexec.", file=sys.stderr)
-            raise SystemExit(2)
-    elif getattr(scene, "channel", None) is not None:  # open_boundaries: the open-channel time loop
+    if getattr(scene, "channel", None) is not None and mpi_world_size() == 1:  # open_boundaries serially
+        # (under mpiexec the factory above builds the distributed open-channel loop)
         from solver.open_boundaries import OpenChannelSimulation as Simulation  # noqa: N806
     extra = {"scene_file": str(cfg.source), "scene_config": cfg.to_dict()}
     if cfg.relaxation is not None:  # damped settling at rest before t = 0 (under MPI: on every rank alike)

@@ -22,27 +22,33 @@ are carried to zeroth order.  Velocity and the reduced density are thus extrapol
 zero normal gradient; :math:`\mathbf G\cdot(\mathbf r_b-\mathbf r_m)` vanishes for
 gravity normal to the outlet's normal and is kept for a tilted gravity.
 
-A node with no fluid neighbour is flagged (``orphan[b] = 1``) and its state left unchanged;
-:class:`~.outflow.FreeOutflow` deletes such rows at the next rebuild.  Tafuni et al. use a first-order (Liu-Liu)
+The compiled loop only accumulates the five sums of each node (:math:`\sum WV`, the three
+:math:`\sum WV\mathbf u` and :math:`\sum WV[\rho+\mathbf G\cdot\mathbf r]`), and
+:func:`finish_extrapolation` divides: sums over disjoint sets of fluid particles add, so a
+distributed run sums each rank's owned fluid and reduces before the division
+(:mod:`solver.parallel.open_channel`).  A node with no fluid neighbour is flagged
+(``orphan[b] = 1``) and its state left unchanged; :class:`~.outflow.FreeOutflow` deletes such
+rows at the next rebuild.  Tafuni et al. use a first-order (Liu-Liu)
 correction with a determinant threshold; the hydrostatic reduction here is exact for the
 dominant, vertical, gradient at no cost and needs no matrix inversion.
 """
 from functools import lru_cache
 
+import numpy as np
+
 from .._jit import njit, prange
+
+N_SUMS = 5  #: sums per node: sum W V, sum W V u (3), sum W V (rho + G . r)
 
 
 @lru_cache(maxsize=None)
-def make_mirror_extrapolation(kernel_value):
-    """The extrapolation loop for a kernel's ``value(r2, inv_h)`` (one compiled loop per kernel)."""
+def make_mirror_sums(kernel_value):
+    """The loop of the mirror-node sums for a kernel's ``value(r2, inv_h)`` (one compiled loop per kernel)."""
 
     @njit(parallel=True, fastmath=True)
-    def extrapolate(x_b, x_m, x_src, v_src, rho_src, V_src, nbr, cnt, inv_h, r2max, G, v_out, rho_out, orphan):
-        """Write the mirrored state of each node ``x_m[b]`` into ``v_out[b]``, ``rho_out[b]``; where no
-        source is within the support they are left unchanged and ``orphan[b] = 1``; returns that count."""
-        kept = 0
+    def mirror_sums(x_m, x_src, v_src, rho_src, V_src, nbr, cnt, inv_h, r2max, G, sums):
+        """Write the :data:`N_SUMS` sums of each node ``x_m[b]`` over its sources into ``sums[b]``."""
         for b in prange(x_m.shape[0]):
-            orphan[b] = 0
             xm0 = x_m[b, 0]
             xm1 = x_m[b, 1]
             xm2 = x_m[b, 2]
@@ -63,16 +69,22 @@ def make_mirror_extrapolation(kernel_value):
                 u1 += w * v_src[j, 1]
                 u2 += w * v_src[j, 2]
                 r += w * (rho_src[j] + G[0] * rx + G[1] * ry + G[2] * rz)
-            if s > 0.0:
-                inv = 1.0 / s
-                v_out[b, 0] = u0 * inv
-                v_out[b, 1] = u1 * inv
-                v_out[b, 2] = u2 * inv
-                rho_out[b] = r * inv + (G[0] * (x_b[b, 0] - xm0) + G[1] * (x_b[b, 1] - xm1)
-                                        + G[2] * (x_b[b, 2] - xm2))
-            else:
-                orphan[b] = 1
-                kept += 1
-        return kept
+            sums[b, 0] = s
+            sums[b, 1] = u0
+            sums[b, 2] = u1
+            sums[b, 3] = u2
+            sums[b, 4] = r
 
-    return extrapolate
+    return mirror_sums
+
+
+def finish_extrapolation(sums, x_b, x_m, G, v_out, rho_out, orphan) -> int:
+    """Divide the node sums into ``v_out``, ``rho_out`` (the module's formulas); nodes without a source
+    keep their values and get ``orphan = 1``; returns their count."""
+    s = sums[:, 0]
+    wet = s > 0.0
+    orphan[:] = np.where(wet, 0, 1)
+    inv = 1.0 / s[wet]
+    v_out[wet] = sums[wet, 1:4] * inv[:, None]
+    rho_out[wet] = sums[wet, 4] * inv + (x_b[wet] - x_m[wet]) @ np.asarray(G, float)
+    return int((~wet).sum())

@@ -54,7 +54,7 @@ scene's ``open_boundaries.outflow.mode`` picks the class; the other one's code n
 import numpy as np
 
 from .buffers import OutflowBuffer
-from .extrapolation import make_mirror_extrapolation
+from .extrapolation import N_SUMS, finish_extrapolation, make_mirror_sums
 from ..neighbours import build_table
 
 MODES = ("hydrostatic", "free")
@@ -108,7 +108,7 @@ class FreeOutflow:
         self.radius = float(radius)
         self.inv_h = 1.0 / float(h)
         self.G = float(rho0) * np.asarray(gravity, float) / float(c0) ** 2
-        self._extrapolate = make_mirror_extrapolation(kernel_value)
+        self._mirror_sums = make_mirror_sums(kernel_value)
         self.x0 = np.zeros((0, 3))  # positions at t0 [m]
         self.v = np.zeros((0, 3))
         self.rho = np.zeros(0)
@@ -168,21 +168,23 @@ class FreeOutflow:
         x_m[:, 0] = 2.0 * self.x_out - x_m[:, 0]
         # the sources: fluid within the support of the mirror nodes (x_m >= x_out - length)
         near = fluid.x[:, 0] >= self.x_out - self.length - self.radius
+        sums = np.zeros((self.n, N_SUMS))
         xs = np.ascontiguousarray(fluid.x[near])
-        if xs.shape[0] == 0:
-            self.orphan[:] = 1
-            self.kept = self.n
-            return self.n
-        vs = np.ascontiguousarray(fluid.v[near])
-        rs = np.ascontiguousarray(fluid.rho[near])
-        Vs = fluid.m[near] / rs
-        table = build_table(x_m, xs, self.radius)
+        if xs.shape[0]:
+            rs = np.ascontiguousarray(fluid.rho[near])
+            table = build_table(x_m, xs, self.radius)
+            self._mirror_sums(x_m, xs, np.ascontiguousarray(fluid.v[near]), rs, fluid.m[near] / rs, table.index,
+                              table.count, self.inv_h, self.radius * self.radius, self.G, sums)
+        sums = self._reduce(sums)
         v_new, rho_new = self.v.copy(), self.rho.copy()
-        self.kept = int(self._extrapolate(self.x0, x_m, xs, vs, rs, Vs, table.index, table.count, self.inv_h,
-                                          self.radius * self.radius, self.G, v_new, rho_new, self.orphan))
+        self.kept = finish_extrapolation(sums, self.x0, x_m, self.G, v_new, rho_new, self.orphan)
         np.maximum(v_new[:, 0], 0.0, out=v_new[:, 0])
         self.v, self.rho = v_new, rho_new
         return self.kept
+
+    def _reduce(self, sums):
+        """The node sums over all the fluid: here, this fluid's (a distributed replica sums the ranks')."""
+        return sums
 
 
 def make_outflow(mode, x_out, length, *, z_surface, rho0, c0, gravity, stream, radius, kernel_value, h):

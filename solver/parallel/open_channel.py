@@ -16,10 +16,11 @@ collective at each rebuild (where the serial run changes particle counts):
 
 Counters are kept per rank so that their sum over ranks is the serial run's:
 each rank counts the fluid it converted or removed; the replicated events
-(planes created, buffer particles expired) are counted by rank 0 only.  Only
-the ``hydrostatic`` outflow is distributed: the ``free`` one extrapolates the
-fluid next to the outlet into its rows after every step, which would need the
-owners' Shepard sums reduced each step (not built).
+(planes created, buffer particles expired) are counted by rank 0 only.  The
+``free`` outflow extrapolates the fluid next to the outlet into its rows after
+every step: each rank adds its owned fluid's contributions to the mirror nodes'
+Shepard sums, one ``Allreduce`` adds them up, and every replica divides the
+same totals (:class:`DistributedFreeOutflow`).
 
 Ranks then migrate and rebalance exactly as for a closed scene: the decomposition
 upkeep in :class:`~.simulation.DistributedSimulation` runs right after the count
@@ -30,15 +31,12 @@ import numpy as np
 from ..open_boundaries import OpenChannelSimulation
 from ..open_boundaries.channel import OpenBoundaries
 from ..open_boundaries.counts import take_rows
+from ..open_boundaries.outflow import FreeOutflow
 from ..open_boundaries.rhs import OpenRightHandSide
 from .comm import allgather_rows, allreduce_sum
 from .migration import pack, unpack
 from .rhs import DistributedRightHandSide
 from .simulation import DistributedSimulation
-
-#: outflow modes that run on several ranks
-DISTRIBUTED_OUTFLOW_MODES = ("hydrostatic",)
-
 
 class DistributedOpenBoundaries(OpenBoundaries):
     """The open-boundary state of one rank (see the module docstring); build with :meth:`adopt`."""
@@ -46,15 +44,13 @@ class DistributedOpenBoundaries(OpenBoundaries):
     @classmethod
     def adopt(cls, serial: OpenBoundaries, comm, rhs) -> "DistributedOpenBoundaries":
         """The replica of ``serial`` on this rank; ``rhs.decomposition`` says which slab is whose."""
-        mode = serial.outflow.mode
-        if mode not in DISTRIBUTED_OUTFLOW_MODES:
-            raise ValueError(f"outflow mode {mode!r} does not run on several ranks (its extrapolation needs the "
-                             f"fluid next to the outlet on every rank); use mode hydrostatic or one rank")
         self = cls.__new__(cls)
         self.__dict__.update(serial.__dict__)
         self.comm = comm
         self.rank = comm.Get_rank()
         self._rhs = rhs
+        if isinstance(serial.outflow, FreeOutflow):
+            self.outflow = DistributedFreeOutflow.adopt(serial.outflow, comm)
         return self
 
     def _admit_crossed(self, fluid, out) -> None:
@@ -77,6 +73,21 @@ class DistributedOpenBoundaries(OpenBoundaries):
                                                n_damped], dtype=np.float64))
         return ReducedOpenState(self, {k: int(round(s[i])) for i, k in enumerate(keys)}, s[len(keys)],
                                 s[len(keys) + 1], int(round(s[-1])))
+
+
+class DistributedFreeOutflow(FreeOutflow):
+    """The free outflow's replica: each rank sums its owned fluid into the mirror nodes' sums, and the
+    sums are added over the ranks before the division (the same rows and result on every rank)."""
+
+    @classmethod
+    def adopt(cls, serial: FreeOutflow, comm) -> "DistributedFreeOutflow":
+        self = cls.__new__(cls)
+        self.__dict__.update(serial.__dict__)
+        self.comm = comm
+        return self
+
+    def _reduce(self, sums):
+        return allreduce_sum(self.comm, sums.ravel()).reshape(sums.shape)
 
 
 class ReducedOpenState:
@@ -128,5 +139,4 @@ class DistributedOpenChannelSimulation(OpenChannelSimulation, DistributedSimulat
                 "n_outflow_buffer": o.outflow.n, "inflow_planes": o.n_planes, "outflow_mode": o.outflow.mode}
 
 
-__all__ = ["DistributedOpenBoundaries", "DistributedOpenRightHandSide", "DistributedOpenChannelSimulation",
-           "DISTRIBUTED_OUTFLOW_MODES"]
+__all__ = ["DistributedOpenBoundaries", "DistributedOpenRightHandSide", "DistributedOpenChannelSimulation", "DistributedFreeOutflow"]

@@ -6,7 +6,9 @@ and 3 ranks.  Every snapshot must hold the same particle ids with the same kinds
 positions to 1e-10 relative, and the open-channel diagnostics (counts, masses through the inlet and
 outlet, the damped count) must be the serial ones: each converted or deleted particle counted once
 over the ranks.  The ranks' counts shift as the flow moves through (rebalancing) and particles cross
-the slab borders (migration): both must have happened, or the test would not test them.
+the slab borders (migration): both must have happened, or the test would not test them.  Both
+outflow modes: the hydrostatic one (imposed state) and the free one (the fluid's state extrapolated
+into the rows through one reduction of each rank's Shepard sums).
 """
 import json
 import sys
@@ -71,9 +73,30 @@ def test_open_channel_on_ranks_is_the_serial_run(runs, ranks):
     assert par_rec["ranks"] == ranks and par_rec["migrated_particles"] > 0 and par_rec["rebalances"] >= 1, par_rec
 
 
-def test_free_outflow_under_mpiexec_is_refused_with_the_key(tmp_path):
-    r = run_mpi(2, [*SHIPWAVE, *RUN, "--out", tmp_path / "o", "--set", "open_boundaries.outflow.mode=free"],
-                timeout=120)
-    assert r.returncode == 2, (r.stdout, r.stderr)
-    assert "open_boundaries.outflow.mode" in r.stderr and "Fix:" in r.stderr and "Traceback" not in r.stderr, r.stderr
-    assert not (tmp_path / "o" / "run.json").exists()
+@pytest.fixture(scope="module")
+def free_runs(tmp_path_factory):
+    base = tmp_path_factory.mktemp("open_mpi_free")
+    out = {}
+    for n in (1, 2):
+        out[n] = base / f"r{n}"
+        r = run_mpi(n, [*SHIPWAVE, *RUN, "--out", out[n], "--set", "open_boundaries.outflow.mode=free"], timeout=300)
+        assert r.returncode == 0, f"{n} ranks: {r.stdout}\n{r.stderr}"
+    return out
+
+
+def test_free_outflow_on_two_ranks_is_the_serial_run(free_runs):
+    """The free outflow's rows carry the fluid's extrapolated state: each rank's share of the mirror
+    nodes' Shepard sums is reduced before the division, so the buffer rows' positions (which move with
+    the extrapolated velocity) and the fluid match the serial run."""
+    serial, par = _snapshots(free_runs[1]), _snapshots(free_runs[2])
+    assert len(serial) == len(par) == 4
+    for a, b in zip(serial, par):
+        assert np.array_equal(a["id"], b["id"]) and np.array_equal(a["kind"], b["kind"]), a["time"]
+        d = np.abs(a["position"] - b["position"]).max() / np.abs(a["position"]).max()
+        assert d < 1e-10, (a["time"], d)
+    d1, d2 = _diagnostics(free_runs[1]), _diagnostics(free_runs[2])
+    for col in OPEN_COLUMNS:
+        np.testing.assert_array_equal(d2[col], d1[col], err_msg=col)
+    rec = json.loads((free_runs[2] / "run.json").read_text())
+    assert rec["scene_config"]["open_boundaries"]["outflow"]["mode"] == "free"
+    assert rec["parallel"]["migrated_particles"] > 0
