@@ -84,7 +84,7 @@ properties:
             required: [kind]
             additionalProperties: false
             properties:
-              kind: {enum: [front, hydrostatic, series, cut, field]}
+              kind: {enum: [front, hydrostatic, series, cut, field, jet]}
               column_width: {type: number, exclusiveMinimum: 0, description: "front: column width a [m]"}
               z_max: {type: number, description: "front: ignore Z_exp above this"}
               depth: {type: number, exclusiveMinimum: 0, description: "hydrostatic: still-water depth H [m]"}
@@ -94,6 +94,12 @@ properties:
               y: {type: number, description: "cut: y of the cut [m]"}
               time: {type: number, description: "cut/field: simulated time [s] (default: last)"}
               format: {enum: [csv, whitespace, csv_decimal_comma]}
+              window:
+                type: array
+                items: {type: number}
+                minItems: 2
+                maxItems: 2
+                description: "jet: time window [s] of the mass balance (default: t > 4 s to the end)"
               targets:
                 type: object
                 additionalProperties: {type: number}

@@ -13,7 +13,7 @@ def repo_path(p):
 
 
 def fmt_scale(s):
-    return f"{float(s):g}"
+    return f"{float(s):.12g}"  # the scale as written (8.3333333333 must not become 8.33333)
 
 
 ENABLED = {k: v for k, v in config["cases"].items() if v.get("enabled", True)}
@@ -149,6 +149,8 @@ def compare_args(wildcards, input):
         a = f"--run {run} --depth {c['depth']} --eta-mean {input.eta_mean}"
     elif k == "series":
         a = f"--sim {input.sim} --mapping {input.mapping} --run-json {input.record}"
+    elif k == "jet":
+        a = f"--run {run}" + (" --window {} {}".format(*c["window"]) if "window" in c else "")
     else:
         a = f"--sim {input.sim} --reference {input.reference}" + (f" --y {c['y']}" if k == "cut" else "")
         a += (f" --time {c['time']}" if "time" in c else "") + (f" --format {c['format']}" if "format" in c else "")

@@ -3,7 +3,8 @@
 Kinds: ``series`` (probe time series against mapped experimental gauges),
 ``cut`` (longitudinal wave cut), ``field`` (elevation map, contour panels),
 ``front`` (dam-break surge front, Martin & Moyce 1952), ``hydrostatic``
-(still-water tank against rho0 g H).  Exit codes: 0 done, 2 bad input.
+(still-water tank against rho0 g H), ``jet`` (Break1/Break2 plunging jet and
+mass balance against the seed's Table I).  Exit codes: 0 done, 2 bad input.
 """
 import json
 import sys
@@ -50,6 +51,11 @@ def add_parser(sub):
     h.add_argument("--depth", type=float, required=True, help="still-water depth H [m]")
     h.add_argument("--eta-mean", default=None, help="eta_mean.nc of the run (level-set surface against H)")
     common(h)
+    j = ks.add_parser("jet", help="Break1/Break2: plunging-jet height, crest and mass balance (seed Table I)")
+    j.add_argument("--run", required=True, help="run folder of an open-channel run with the ruled wall")
+    j.add_argument("--window", type=float, nargs=2, default=None, metavar=("T0", "T1"),
+                   help="time window of the mass balance [s] (default: t > 4 s to the end)")
+    common(j)
     return p
 
 
@@ -75,7 +81,7 @@ def _case_name(run):
 
 
 def main_args(args) -> int:
-    from .kinds import compare_cut, compare_field, compare_front, compare_hydrostatic, compare_series
+    from .kinds import compare_cut, compare_field, compare_front, compare_hydrostatic, compare_jet, compare_series
     from .reference import ReferenceError, load_mapping
 
     try:
@@ -101,6 +107,8 @@ def main_args(args) -> int:
             doc = compare_field(args.sim, args.reference, out, case, args.time, args.format, targets)
         elif args.kind == "front":
             doc = compare_front(args.run, args.column_width, out, case, args.z_max, targets)
+        elif args.kind == "jet":
+            doc = compare_jet(args.run, out, case, args.window, targets)
         else:
             doc = compare_hydrostatic(args.run, args.depth, out, case, args.eta_mean, targets)
     except (ReferenceError, ValueError, KeyError) as exc:

@@ -245,3 +245,33 @@ def compare_hydrostatic(run_dir, depth, out_dir, case, eta_mean=None, targets=No
                             "time-mean colour-function surface minus H", targets))
     out.update(summary=summary, primary="bottom_pressure_rel_error", figures=[])
     return out
+
+
+#: the seed's plunging-jet height of Break1 and Break2 (Table I), in inflow depths H
+SEED_H_PJ_OVER_H = 0.5
+
+
+def compare_jet(run_dir, out_dir, case, window=None, targets=None):
+    """Break1/Break2 (seed §III, Table I): plunging-jet height, crest and mass balance of an
+    open-channel run with the ruled wall (functions of ``shipwave.breaking``), the transversal cut
+    (like seed Fig. 6) and the elevation map at the last snapshot (like Fig. 7)."""
+    from shipwave.breaking import T_BALANCE, analyse, plot_cut, plot_elevation
+
+    window = (T_BALANCE, np.inf) if window is None else tuple(window)
+    res, snaps = analyse(case, run_dir, window)
+    figs = ["cut.png", "elevation.png"]
+    plot_cut(case, res, snaps, Path(out_dir) / figs[0])
+    plot_elevation(case, res, snaps, Path(out_dir) / figs[1])
+    err = res["H_pj_over_H"] - SEED_H_PJ_OVER_H
+    summary = [
+        _row("H_pj_over_H_error", err, "H", f"H_pj / H - {SEED_H_PJ_OVER_H:g} (the seed's Table I); H_pj by the "
+             "air-gap rule of shipwave.breaking, 0 if no jet is resolved", targets),
+        _row("H_pj_over_dx", res["H_pj_over_dx"], "1", "plunging-jet height in particle spacings (seed: 12.5 "
+             "Break1, 25 Break2)", targets),
+        _row("mass_flux_imbalance", res["mass_flux_out_over_in"] - 1.0, "1",
+             f"mass flux out / in - 1 over {window[0]:g} < t <= {window[1]:g} s (steady state: 0)", targets),
+    ]
+    series = res.pop("series")
+    return {"kind": "jet", "case": case, "reference": "seed Table I (H_pj = 0.5 H)", **res,
+            "H_pj_series": [{k: r[k] for k in ("time", "H_pj", "crest", "n_fluid")} for r in series],
+            "summary": summary, "primary": "H_pj_over_H_error", "figures": figs}

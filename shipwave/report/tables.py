@@ -91,7 +91,7 @@ def _runs_by_case(camp):
 
 
 def table_seed(camp, key, ours):
-    """Seed table ``key`` with our columns ``ours`` (name -> function(run record) or None)."""
+    """Seed table ``key`` with our columns ``ours`` (name -> function(run record, RunEntry))."""
     seed = seed_tables()[key]
     runs = {k.lower(): v for k, v in _runs_by_case(camp).items()}  # campaign case "break1" is seed "Break1"
     pending = {c.lower(): r for c, r in camp.pending}
@@ -102,25 +102,43 @@ def table_seed(camp, key, ours):
         if case.lower() in runs:
             for r in runs[case.lower()]:
                 rec = r.record()
-                rows.append(base + [fn(rec) for fn in ours.values()] + [f"scale {r.scale}: {rec.get('status')}"])
+                rows.append(base + [fn(rec, r) for fn in ours.values()] + [f"scale {r.scale}: {rec.get('status')}"])
         else:
             reason = pending.get(case.lower())
             rows.append(base + [None] * len(ours) + [NOT_RUN if reason is None else f"{NOT_RUN}: {reason}"])
     return seed["title"], header, rows
 
 
+def _jet_metrics(camp):
+    """(case, scale) -> the ``jet`` comparison's metrics document (shipwave compare jet)."""
+    return {(c.lower(), str(s)): d for c, s, _, d in _load_compares(camp) if d.get("kind") == "jet"}
+
+
 def table_I(camp):
+    """Seed Table I beside ours; H_pj from the run's ``jet`` comparison (None without one), N_part the
+    largest fluid count over the snapshots there (else the run's final count)."""
+    jets = _jet_metrics(camp)
+
+    def jet(key):
+        return lambda rec, run: (jets.get((run.case.lower(), str(run.scale))) or {}).get(key)
+
+    def n_part(rec, run):
+        n = jet("N_part_max")(rec, run)
+        return (rec.get("n_particles", 0) if n is None else n) / 1e6
+
     return table_seed(camp, "table_I", {
-        "N_part (ours) [10^6]": lambda rec: rec.get("n_particles", 0) / 1e6,
-        "dx (ours) [m]": lambda rec: rec.get("scene", {}).get("dx"),
-        "H_pj/dx (ours)": lambda rec: None,  # needs the measured jet height: not extracted yet
+        "H_pj (ours) [m]": jet("H_pj"),
+        "N_part (ours) [10^6]": n_part,
+        "H_pj/dx (ours)": jet("H_pj_over_dx"),
+        "dx (ours) [m]": lambda rec, run: rec.get("scene", {}).get("dx"),
+        "mass flux out/in (ours)": jet("mass_flux_out_over_in"),
     })
 
 
 def table_III(camp):
     return table_seed(camp, "table_III", {
-        "N_part (ours) [10^6]": lambda rec: rec.get("n_particles", 0) / 1e6,
-        "dx (ours) [m]": lambda rec: rec.get("scene", {}).get("dx"),
+        "N_part (ours) [10^6]": lambda rec, run: rec.get("n_particles", 0) / 1e6,
+        "dx (ours) [m]": lambda rec, run: rec.get("scene", {}).get("dx"),
     })
 
 

@@ -114,3 +114,17 @@ def test_hull_of_a_body_the_scene_does_not_have_is_refused(tmp_path):
     res = snakemake(tmp_path, "-n", config=cfg)
     out = res.stdout + res.stderr
     assert res.returncode != 0 and "cases.break1.hulls.keel" in out and "ruled_wall" in out and "Fix:" in out
+
+
+def test_table_I_campaign_chains_hull_run_jet_comparison_and_tables(tmp_path):
+    """config/campaigns/table_I.yaml: Break1 at scale 8.3333333333 (the scale as written: 1/3 m, three
+    whole layers in H) meshed, run, compared (kind jet, the configured window) and tabulated."""
+    res = snakemake(tmp_path, "-n", "-p", "-c2", config=REPO / "config" / "campaigns" / "table_I.yaml")
+    assert res.returncode == 0, res.stderr[-3000:]
+    jobs = planned_jobs(res.stdout)
+    assert {"hull", "run", "compare", "tables", "report"} <= {r for r, _ in jobs}
+    assert ("case=break1, scale=8.3333333333, comparison=jet" in [w for r, w in jobs if r == "compare"]), jobs
+    assert "--scale 8.3333333333 " in res.stdout
+    assert "shipwave compare jet --run results/break1/8.3333333333/run --window 4 5.75 " in res.stdout
+    assert "--out results/break1/8.3333333333/compare/jet --case break1" in res.stdout
+    assert "--pending " in res.stdout and "break2:" in res.stdout  # Break2 a 'not run' row with its reason

@@ -58,7 +58,7 @@ def test_tables_and_report(campaign):
     assert "| spheric_test2 | — | not run | not in the repository yet |" in summary
     assert "rms_Z" in summary and "bottom_pressure_rel_error" in summary
     t1 = (rep / "table_I.md").read_text()
-    assert "| Break1 | 0.5 | 4 | 12.5 | 0.04 | — | — | — | not run |" in t1
+    assert "| Break1 | 0.5 | 4 | 12.5 | 0.04 | — | — | — | — | — | not run |" in t1
     assert "| Test7 |" in (rep / "table_III.md").read_text()
     tables = json.loads((rep / "tables.json").read_text())
     rows = tables["tables"]["error_vs_runtime"]["rows"]
