@@ -9,9 +9,14 @@ end x = 5 + L, and the width of the fluid block.
 Plunging-jet height, as measured here (the seed does not define it; method_notes §11 item 6):
 in transversal sections 2 dx thick every 2 dx along the wall, columns 1 dx wide in y; in each
 column the particles sorted by z; an *air gap* is a vertical gap > 2 dx between consecutive
-particles below which there is fluid (the cavity under an overturning jet); the jet is the
-fluid above the gap, and H_pj is the largest vertical extent (top - bottom + dx) of such a jet
-over all sections of a snapshot.  H_pj = 0 when no column has an air gap (jet not resolved).
+particles below which there is fluid; a *cavity* (the air under an overturning jet) is an air
+gap found in at least :data:`CAVITY_COLUMNS` adjacent columns whose gaps overlap in z from
+column to column, and so do the fluid intervals above them (one jet, not separate drops).  A
+gap in one or two columns alone is the particle disorder of a coarse free surface (the plain
+column rule found "jets" of 1.1-2.1 H in every coarse Break1 run, docs/validation.md).  The jet
+is the fluid above the cavity's gaps, up to the next gap, and H_pj is its largest vertical
+extent (top - bottom + dx) over the cavity's columns and all sections of a snapshot.  H_pj = 0
+when no section has a cavity (jet not resolved).
 The crest height max(z) - H along the wall is reported as well.
 """
 import json
@@ -57,27 +62,63 @@ def read_snapshots(run):
     return out
 
 
+#: adjacent 1 dx columns an air gap must span to count as the cavity under a jet
+CAVITY_COLUMNS = 3
+
+
+def _column_gaps(z, dx):
+    """(bottom of the gap, bottom of the jet above it, top of that jet) of each air gap > 2 dx in one
+    column's sorted z; the jet ends at the next gap above it."""
+    out = []
+    for g in np.nonzero(np.diff(z) > 2 * dx)[0]:
+        jet = z[g + 1:]
+        upper = np.nonzero(np.diff(jet) > 2 * dx)[0]
+        out.append((z[g], jet[0], jet[upper[0]] if upper.size else jet[-1]))
+    return out
+
+
+def _continues(a, b, dx):
+    """Gap-and-jet ``b`` of the next column continues ``a``: the gaps overlap in z and so do the jets
+    (within dx: the jet is one body of fluid, not separate drops)."""
+    return max(a[0], b[0]) < min(a[1], b[1]) and max(a[1], b[1]) <= min(a[2], b[2]) + dx
+
+
+def _cavity_jet(gaps, dx):
+    """Largest jet extent (top - bottom + dx) over chains of continuing gap-and-jets in at least
+    CAVITY_COLUMNS adjacent columns."""
+    best = 0.0
+    for c in sorted(gaps):
+        for g in gaps[c]:
+            chain, cur, k = [g], g, c + 1
+            while k in gaps:
+                nxt = next((h for h in gaps[k] if _continues(cur, h, dx)), None)
+                if nxt is None:
+                    break
+                chain.append(nxt)
+                cur, k = nxt, k + 1
+            if len(chain) >= CAVITY_COLUMNS:
+                best = max(best, max(top - bottom + dx for _, bottom, top in chain))
+    return best
+
+
 def jet_height(x, dx, geo):
-    """(H_pj [m], x of its section [m]) of one snapshot, by the air-gap rule of the module docstring."""
+    """(H_pj [m], x of its section [m]) of one snapshot, by the cavity rule of the module docstring."""
     best, where = 0.0, None
     for xc in np.arange(*geo["wall"], 2 * dx):
         sec = x[np.abs(x[:, 0] - xc) < dx]
         if sec.shape[0] == 0:
             continue
         col = np.floor(sec[:, 1] / dx).astype(int)
+        gaps = {}
         for c in np.unique(col):
             z = np.sort(sec[col == c, 2])
-            if z.size < 3:
-                continue
-            gaps = np.nonzero(np.diff(z) > 2 * dx)[0]
-            for g in gaps:
-                jet = z[g + 1:]
-                # the fluid above the lowest gap above the bed layer, up to the next gap
-                upper = np.nonzero(np.diff(jet) > 2 * dx)[0]
-                top = jet[upper[0]] if upper.size else jet[-1]
-                ext = top - jet[0] + dx
-                if ext > best:
-                    best, where = ext, xc
+            if z.size >= 3:
+                g = _column_gaps(z, dx)
+                if g:
+                    gaps[int(c)] = g
+        ext = _cavity_jet(gaps, dx)
+        if ext > best:
+            best, where = ext, xc
     return best, where
 
 

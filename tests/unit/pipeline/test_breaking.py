@@ -37,11 +37,21 @@ def _geo():
     return {"wall": (5.0, X_OUT), "length": X_OUT - 5.0, "x_out": X_OUT, "width": WIDTH}
 
 
-def test_the_air_gap_rule_measures_a_detached_jet_and_nothing_without_one():
+def test_the_cavity_rule_measures_a_detached_jet_and_nothing_without_one():
     h, xs = jet_height(np.concatenate((_layer(), _blob())), DX, _geo())
     assert h == pytest.approx(1.85 - 1.55 + DX, abs=1e-9)
     assert 8.0 - DX <= xs <= 8.4 + DX
     assert jet_height(_layer(), DX, _geo()) == (0.0, None)
+
+
+def test_an_air_gap_in_one_or_two_columns_is_disorder_not_a_jet():
+    # the blob's three columns (y = 2.05, 2.15, 2.25 m) make a cavity; two of them do not
+    narrow = _lattice((8.0, 2.0, 1.5), (8.4, 2.2, 1.9))
+    assert jet_height(np.concatenate((_layer(), narrow)), DX, _geo()) == (0.0, None)
+    # three columns whose gaps do not overlap in z (a staircase of separate drops) are not one cavity
+    steps = np.concatenate([_lattice((8.0, 2.0 + 0.1 * k, 1.5 + 0.8 * k), (8.4, 2.1 + 0.1 * k, 1.7 + 0.8 * k))
+                            for k in range(3)])
+    assert jet_height(np.concatenate((_layer(), steps)), DX, _geo()) == (0.0, None)
 
 
 def _scene_config():
