@@ -1,12 +1,13 @@
 r"""Slab decomposition along x on the neighbour-search cell grid (seed §II.B, Figures 1-2).
 
-The x axis is divided into cells of size :math:`R + s` (kernel support plus
-Verlet skin), the cell of the neighbour search.  Rank ``r`` owns the whole cell
+The x axis is divided into cells of the neighbour search: :math:`(R + s)/2`
+(kernel support plus Verlet skin, halved: the table build's cells; the driver's
+``SUBCELLS``).  Rank ``r`` owns the whole cell
 slab ``cuts[r] <= c < cuts[r+1]`` over the full y and z extent, so a particle's
 owner follows from its x coordinate alone:
 
 .. math::
-    c(x) = \mathrm{clip}\big(\lfloor (x - x_0)/(R+s) \rfloor,\ 0,\ n_c-1\big),\qquad
+    c(x) = \mathrm{clip}\big(\lfloor (x - x_0)/\Delta c \rfloor,\ 0,\ n_c-1\big),\qquad
     \mathrm{owner}(x) = \max\{r : \mathrm{cuts}_r \le c(x)\}
 
 (particles beyond either end of the grid belong to the first / last rank).
@@ -52,7 +53,7 @@ class SlabDecomposition:
         n_cells = max(1, int(np.ceil((x_hi - x_lo) / cell - 1e-12)))
         if n_cells < n_ranks * min_cells:
             raise DecompositionError(
-                f"the domain is {x_hi - x_lo:.4g} m = {n_cells} neighbour cells of {cell:.4g} m long in x, but "
+                f"the domain is {x_hi - x_lo:.4g} m = {n_cells} decomposition cells of {cell:.4g} m long in x, but "
                 f"{n_ranks} ranks need at least {n_ranks * min_cells} cells (each slab >= {min_cells} cells so "
                 f"that halos reach only the two adjacent ranks). Fix: run on at most "
                 f"{max(1, n_cells // min_cells)} ranks (mpiexec -n), or use a finer dx / a longer domain.")

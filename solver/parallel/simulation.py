@@ -31,12 +31,20 @@ from .outputs import RankOutputs
 from .rhs import HALO_MODES, DistributedRightHandSide
 
 
+#: decomposition cells per neighbour cell R + skin: the cuts lie on the table build's half-reach cells,
+#: so they can balance the load to half a neighbour cell (a 0.1 m column of 11 neighbour cells split
+#: 6/5 capped 2 ranks at 92 % efficiency; on 22 half cells 11/11); the slab's minimum width in metres
+#: is unchanged: (halo cells + 1) neighbour cells
+SUBCELLS = 2
+
+
 def decompose(scene, n_ranks: int, cell: float, halo_cells: int) -> SlabDecomposition:
-    """Initial cuts over the scene's domain in x, balanced on the initial particles."""
+    """Initial cuts over the scene's domain in x on cells of ``cell / SUBCELLS`` (``cell`` = R + skin),
+    balanced on the initial particles."""
     x = scene.fluid.x[:, 0]
     lo = scene.domain_lo[0] if np.isfinite(scene.domain_lo[0]) else x.min() - 4 * cell
     hi = scene.domain_hi[0] if np.isfinite(scene.domain_hi[0]) else x.max() + 4 * cell
-    d = SlabDecomposition.covering(lo, hi, cell, n_ranks, min_cells=halo_cells + 1)
+    d = SlabDecomposition.covering(lo, hi, cell / SUBCELLS, n_ranks, min_cells=SUBCELLS * (halo_cells + 1))
     return d.rebalanced(d.histogram(x))
 
 
@@ -73,8 +81,8 @@ class DistributedSimulation(Simulation):
     comm : mpi4py communicator
     halo : ``'wide'`` (one exchange per stage, halo 2(R+s)) or ``'narrow'`` (two exchanges, R+s)
     rebalance_threshold : recompute the cuts when max/mean particles per rank - 1 exceeds this
-    cuts : initial cut cells (``n_ranks + 1`` ints), default balanced on the initial particles
-        (tests start from unbalanced cuts to exercise the rebalancing)
+    cuts : initial cuts in decomposition cells ((R + skin) / SUBCELLS; ``n_ranks + 1`` ints), default
+        balanced on the initial particles (tests start from unbalanced cuts to exercise the rebalancing)
     """
 
     rhs_class = DistributedRightHandSide  #: the serial right-hand side is adopted into this class

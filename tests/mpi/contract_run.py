@@ -48,6 +48,19 @@ def bodies_scene():
 SCENES = {"dam_break": dam_break_scene, "bodies": bodies_scene}
 
 
+def decomposition_cuts(scene, n_ranks, halo, cuts):
+    """Cuts given in neighbour cells (R + skin, from the domain's lower end; the last one = the end)
+    as the driver's decomposition cells ((R + skin) / SUBCELLS); None stays None."""
+    if cuts is None:
+        return None
+    from solver.parallel.rhs import HALO_MODES
+    from solver.parallel.simulation import SUBCELLS, decompose
+
+    cell = scene.kernel.support * scene.h + scene.skin
+    n_cells = decompose(scene, n_ranks, cell, HALO_MODES[halo]).n_cells
+    return [0, *(SUBCELLS * int(c) for c in cuts[1:-1]), n_cells]
+
+
 def save(path, fluid, **extra):
     o = np.argsort(fluid.id, kind="stable")
     np.savez(path, id=fluid.id[o], x=fluid.x[o], v=fluid.v[o], rho=fluid.rho[o], **extra)
@@ -84,8 +97,10 @@ def main(argv=None):
     for mode in a.modes:
         halo = "narrow" if mode == "no-gradient-exchange" else mode
         Halo.exchange_gradient = (lambda self, ex, grad: None) if mode == "no-gradient-exchange" else exchange_gradient
-        sim = DistributedSimulation(SCENES[a.scene](), 1.0, comm, halo=halo, rebalance_threshold=np.inf,
-                                    cuts=a.cuts, progress_interval_s=0)
+        scene = SCENES[a.scene]()
+        sim = DistributedSimulation(scene, 1.0, comm, halo=halo, rebalance_threshold=np.inf,
+                                    cuts=decomposition_cuts(scene, comm.Get_size(), halo, a.cuts),
+                                    progress_interval_s=0)
         cuts_before = sim.decomposition.cuts.copy()
         for _ in range(n1):
             sim.advance()
@@ -101,7 +116,7 @@ def main(argv=None):
     return 0
 
 
-#: unbalanced starting cuts (cells of 0.042 m) of the long-column scenes: a cut in the front region
+#: unbalanced starting cuts (neighbour cells of 0.042 m) of the long-column scenes: a cut in the front region
 #: (x = 0.46 m) that particles cross, and that the rebalance then moves back into the column
 SKEWED = {1: None, 2: [0, 11, 24], 3: [0, 5, 11, 24]}
 
@@ -121,8 +136,10 @@ def run_sizes(a, comm, out, n1, n2, Simulation, DistributedSimulation):
     for size in a.sizes:
         sub = comm.Split(0 if rank < size else 1, rank)
         if rank < size:
-            sim = DistributedSimulation(SCENES[a.scene](), 1.0, sub, halo="wide", rebalance_threshold=np.inf,
-                                        cuts=SKEWED[size], progress_interval_s=0)
+            scene = SCENES[a.scene]()
+            sim = DistributedSimulation(scene, 1.0, sub, halo="wide", rebalance_threshold=np.inf,
+                                        cuts=decomposition_cuts(scene, size, "wide", SKEWED[size]),
+                                        progress_interval_s=0)
             cuts_before = sim.decomposition.cuts.copy()
             for _ in range(n1):
                 sim.advance()
