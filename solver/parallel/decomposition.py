@@ -86,7 +86,8 @@ class SlabDecomposition:
 
 
 def balanced_cuts(counts: np.ndarray, n_ranks: int, min_cells: int) -> np.ndarray:
-    r"""Cuts that balance the per-cell ``counts`` over ``n_ranks`` slabs of at least ``min_cells`` cells.
+    r"""Cuts that balance the per-cell ``counts`` (particles, or any per-cell load) over ``n_ranks`` slabs
+    of at least ``min_cells`` cells.
 
     Cut ``r`` is the cell boundary whose prefix sum is closest to :math:`rN/P`,
     moved as little as needed to keep every slab ``>= min_cells`` wide (greedy
@@ -94,7 +95,7 @@ def balanced_cuts(counts: np.ndarray, n_ranks: int, min_cells: int) -> np.ndarra
     :math:`n_c - (P-r)\,m`).  With single-cell granularity the largest slab
     exceeds :math:`N/P` by at most about one cell's particles.
     """
-    counts = np.asarray(counts, dtype=np.int64)
+    counts = np.asarray(counts, dtype=np.float64)  # particles, or measured work, per cell
     n_cells = counts.shape[0]
     if n_cells < n_ranks * min_cells:
         raise DecompositionError(f"{n_cells} cells cannot hold {n_ranks} slabs of {min_cells} cells")

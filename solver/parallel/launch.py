@@ -48,14 +48,16 @@ def mpi_main(body):
         comm.Abort(1)
 
 
-def simulation_factory(halo=None, rebalance_threshold=0.1):
+def simulation_factory(halo=None, rebalance_threshold=0.1, balance=None):
     """A ``Simulation``-compatible constructor that builds the distributed driver on COMM_WORLD
     (:mod:`.open_channel`'s for a scene with open boundaries).
 
     ``halo=None`` chooses: ``'wide'`` when the scene has boundary-integral bodies (their wall
     pressures need the fluid within 2R), else ``'narrow'`` -- measured faster on the 200k dam break
     and predicted faster at 16 ranks by the scaling model (docs/performance.md §5): the wide halo's
-    extra pass 1 on the inner halo costs more than a second small message per stage."""
+    extra pass 1 on the inner halo costs more than a second small message per stage.  ``balance``:
+    ``'count'`` (default) or ``'work'`` (:class:`~.simulation.DistributedSimulation`; measured to
+    change nothing on Break1 at dx = 1/3 on 2 ranks, docs/performance.md)."""
     from .comm import world
     from .simulation import DistributedSimulation
 
@@ -64,6 +66,7 @@ def simulation_factory(halo=None, rebalance_threshold=0.1):
         cls = DistributedSimulation
         if getattr(scene, "channel", None) is not None:  # open boundaries: buffers replicated on every rank
             from .open_channel import DistributedOpenChannelSimulation as cls
-        return cls(scene, t_end, comm=world(), halo=mode, rebalance_threshold=rebalance_threshold, **kwargs)
+        return cls(scene, t_end, comm=world(), halo=mode, rebalance_threshold=rebalance_threshold,
+                   balance=balance or "count", **kwargs)
 
     return make

@@ -37,6 +37,8 @@ from .rhs import HALO_MODES, DistributedRightHandSide
 #: is unchanged: (halo cells + 1) neighbour cells
 SUBCELLS = 2
 
+BALANCE_MODES = ("count", "work")
+
 
 def decompose(scene, n_ranks: int, cell: float, halo_cells: int) -> SlabDecomposition:
     """Initial cuts over the scene's domain in x on cells of ``cell / SUBCELLS`` (``cell`` = R + skin),
@@ -80,7 +82,11 @@ class DistributedSimulation(Simulation):
     --------------------------------------------
     comm : mpi4py communicator
     halo : ``'wide'`` (one exchange per stage, halo 2(R+s)) or ``'narrow'`` (two exchanges, R+s)
-    rebalance_threshold : recompute the cuts when max/mean particles per rank - 1 exceeds this
+    rebalance_threshold : recompute the cuts when the load imbalance (max/mean over ranks - 1) exceeds this
+    balance : the load: ``'count'`` (particles per rank; the seed's) or ``'work'`` (each rank's measured
+        compute time since the last rebalance, excluding the halo waits; the cuts then balance the
+        per-cell counts weighted by each rank's measured cost per particle -- for scenes whose cost is
+        not uniform, e.g. particles next to boundary-integral walls)
     cuts : initial cuts in decomposition cells ((R + skin) / SUBCELLS; ``n_ranks + 1`` ints), default
         balanced on the initial particles (tests start from unbalanced cuts to exercise the rebalancing)
     """
@@ -88,7 +94,7 @@ class DistributedSimulation(Simulation):
     rhs_class = DistributedRightHandSide  #: the serial right-hand side is adopted into this class
 
     def __init__(self, scene, t_end, comm, halo="wide", rebalance_threshold=0.1, out_dir=None, cuts=None,
-                 **kwargs):
+                 balance="count", **kwargs):
         self.comm = comm
         self.rank = comm.Get_rank()
         self.root = self.rank == 0
@@ -112,6 +118,10 @@ class DistributedSimulation(Simulation):
         self.fluid = type(f)(f.x[sel].copy(), f.v[sel].copy(), f.rho[sel].copy(), f.m[sel].copy(), f.id[sel].copy())
         self.rhs = self.rhs_class.adopt(self.rhs, comm, self.decomposition, halo)
         self.rebalance_threshold = float(rebalance_threshold)
+        if balance not in BALANCE_MODES:
+            raise ValueError(f"balance must be one of {BALANCE_MODES}, not {balance!r}")
+        self.balance = balance
+        self._work_start = 0.0  # compute seconds of this rank at the last rebalance (balance='work')
         self.migrated = 0  # particles that changed rank by crossing a border (all ranks)
         self.rebalances = 0
         self.rebalance_moved = 0  # particles moved by rebalancing (all ranks)
@@ -123,10 +133,16 @@ class DistributedSimulation(Simulation):
         comm = self.comm
         t0 = wallclock.perf_counter()
         counts = np.array(comm.allgather(self.fluid.n))
-        if imbalance(counts) > self.rebalance_threshold:
+        work = self._compute_seconds() - self._work_start
+        works = np.array(comm.allgather(work)) if self.balance == "work" else None
+        by_work = works is not None and works.min() > 0.0  # no measurement yet: count
+        if imbalance(works if by_work else counts) > self.rebalance_threshold:
             d = self.decomposition
-            hist = allreduce_sum(comm, d.histogram(self.fluid.x[:, 0]).astype(np.float64)).astype(np.int64)
-            new = d.rebalanced(hist)
+            hist = d.histogram(self.fluid.x[:, 0]).astype(np.float64)
+            if by_work:  # this rank's measured cost per particle weights its cells
+                hist *= work / max(self.fluid.n, 1)
+            new = d.rebalanced(allreduce_sum(comm, hist))
+            self._work_start = self._compute_seconds()
             if not np.array_equal(new.cuts, d.cuts):
                 self._set_decomposition(new)
                 owner = new.owner_of(self.fluid.x[:, 0])
@@ -145,6 +161,10 @@ class DistributedSimulation(Simulation):
         self.timers["migrate"] += wallclock.perf_counter() - t1
         if self.fluid.n:
             super()._sort_by_cell()
+
+    def _compute_seconds(self) -> float:
+        """Wall seconds this rank spent in steps, less the halo exchanges (which include waiting)."""
+        return self.timers["steps"] - self.rhs.timers["halo"]
 
     def _set_decomposition(self, d: SlabDecomposition) -> None:
         self.decomposition = d

@@ -74,6 +74,9 @@ def main(argv=None):
     ap.add_argument("--cuts", type=int, nargs="*", default=None)
     ap.add_argument("--modes", nargs="*", default=["wide"])
     ap.add_argument("--serial", action="store_true")
+    ap.add_argument("--work-balance", action="store_true",
+                    help="with --sizes: also run the largest size balanced on measured work (balance='work'): "
+                         "<wide>_<size>ranks_work.npz")
     ap.add_argument("--sizes", type=int, nargs="*", default=None,
                     help="run on sub-communicators of these sizes in turn (one launch, compiled once); the "
                          "output names get the size: <mode>_<size>ranks.npz")
@@ -133,13 +136,14 @@ def sleeping_barrier(comm):
 def run_sizes(a, comm, out, n1, n2, Simulation, DistributedSimulation):
     """Each size in ``a.sizes`` on the first ``size`` ranks (the others wait, sleeping), then the serial run."""
     rank = comm.Get_rank()
-    for size in a.sizes:
+    runs = [(size, "count") for size in a.sizes] + ([(max(a.sizes), "work")] if a.work_balance else [])
+    for size, balance in runs:
         sub = comm.Split(0 if rank < size else 1, rank)
         if rank < size:
             scene = SCENES[a.scene]()
             sim = DistributedSimulation(scene, 1.0, sub, halo="wide", rebalance_threshold=np.inf,
                                         cuts=decomposition_cuts(scene, size, "wide", SKEWED[size]),
-                                        progress_interval_s=0)
+                                        balance=balance, progress_interval_s=0)
             cuts_before = sim.decomposition.cuts.copy()
             for _ in range(n1):
                 sim.advance()
@@ -151,7 +155,8 @@ def run_sizes(a, comm, out, n1, n2, Simulation, DistributedSimulation):
             if rank == 0:
                 forces = sim.body_forces() if getattr(sim.rhs, "bodies", None) is not None else {}
                 extra = {f"force_{k}": np.concatenate(v) for k, v in forces.items()}
-                save(out / f"wide_{size}ranks.npz", g, time=sim.time, steps=sim.step,
+                name = f"wide_{size}ranks" + ("_work" if balance == "work" else "")
+                save(out / f"{name}.npz", g, time=sim.time, steps=sim.step,
                      migrated_before_rebalance=migrated_before, migrated=sim.migrated, rebalances=sim.rebalances,
                      rebalance_moved=sim.rebalance_moved, cuts_before=cuts_before,
                      cuts_after=sim.decomposition.cuts, **extra)

@@ -63,3 +63,11 @@ def test_halo_selection_inner_first_and_width():
     assert idx.tolist() == [4, 5, 2, 3] and n_inner == 2
     idx, _ = select(x, np.inf, -np.inf, LEFT, 0.1, 0.2)  # an empty receiver needs nothing
     assert idx.size == 0
+
+
+def test_cuts_balance_a_weighted_load_measured_work():
+    # uniform particles, the right half twice as costly per particle: the cut moves right so that each
+    # slab carries half the work (12 + 3 x 2 = 18 of 36), not half the particles
+    load = np.concatenate((np.ones(12), 2.0 * np.ones(12)))
+    assert balanced_cuts(load, 2, 3).tolist() == [0, 15, 24]
+    assert balanced_cuts(np.ones(24), 2, 3).tolist() == [0, 12, 24]

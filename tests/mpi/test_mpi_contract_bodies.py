@@ -19,9 +19,10 @@ from mpi_testing import HERE, relative_differences, run_mpi
 def runs(tmp_path_factory):
     out = tmp_path_factory.mktemp("bodies")
     r = run_mpi(3, [sys.executable, HERE / "contract_run.py", "--out", out, "--scene", "bodies",
-                    "--steps", "40", "12", "--sizes", "3", "2", "1", "--serial"], timeout=400)
+                    "--steps", "40", "12", "--sizes", "3", "2", "1", "--work-balance", "--serial"], timeout=500)
     assert r.returncode == 0, f"{r.stdout}\n{r.stderr}"
     runs = {n: dict(np.load(out / f"wide_{n}ranks.npz")) for n in (1, 2, 3)}
+    runs["3_work"] = dict(np.load(out / "wide_3ranks_work.npz"))
     runs["serial"] = dict(np.load(out / "serial.npz"))
     return runs
 
@@ -40,3 +41,14 @@ def test_wall_elements_same_state_and_force_as_serial(runs, ranks):
     if ranks > 1:
         assert int(run["migrated_before_rebalance"]) > 0 and int(run["rebalances"]) >= 1
         assert not np.array_equal(run["cuts_before"], run["cuts_after"])
+
+
+def test_balancing_on_measured_work_gives_the_serial_state(runs):
+    """balance='work': the cuts follow each rank's measured compute time instead of its particle
+    count -- a different decomposition, the same physics."""
+    run, serial = runs["3_work"], runs["serial"]
+    d = relative_differences(run, serial)
+    assert d["x"] < 1e-10 and d["v"] < 1e-8 and d["rho"] < 1e-10, d
+    f, fs = run["force_box"][:3], serial["force_box"][:3]
+    assert np.abs(f - fs).max() < 1e-9 * np.linalg.norm(fs), (f, fs)
+    assert int(run["rebalances"]) >= 1 and not np.array_equal(run["cuts_before"], run["cuts_after"])
