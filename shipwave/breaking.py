@@ -52,13 +52,15 @@ T_BALANCE = 4.0  #: s; the mass balance is measured after the start-up (ramp 1 s
 
 
 def read_snapshots(run):
-    import h5py
+    """(time [s], fluid positions (n, 3) [m], fluid u_x (n,) [m/s]) of each snapshot of a run, read once
+    (:func:`solver.io.read_snapshot`); buffer rows (kind != 0) are left out."""
+    from solver.io import read_snapshot
 
     out = []
     for f in sorted((Path(run) / "snapshots").glob("particles_*.h5")):
-        with h5py.File(f, "r") as h:
-            kind = h["kind"][:]
-            out.append((float(h.attrs["time"]), h["position"][:][kind == 0]))
+        s = read_snapshot(f)
+        fluid = s["kind"] == 0
+        out.append((s["time"], s["position"][fluid], s["velocity"][fluid, 0]))
     return out
 
 
@@ -155,7 +157,7 @@ def outlet_depth(snaps, dx, x_out, t_from=T_BALANCE, t_to=np.inf):
     """Time-mean over the snapshots with t_from < t <= t_to of the mean, over the wet 1 dx columns in y
     of the strip [x_out - 3 dx, x_out), of the column's highest particle z + dx/2 [m]."""
     out = []
-    for t, x in snaps:
+    for t, x, _ in snaps:
         if t <= t_from or t > t_to + 1e-9:
             continue
         s = x[(x[:, 0] >= x_out - 3 * dx) & (x[:, 0] < x_out)]
@@ -166,20 +168,14 @@ def outlet_depth(snaps, dx, x_out, t_from=T_BALANCE, t_to=np.inf):
     return float(np.mean(out)) if out else float("nan")
 
 
-def section_fluxes(run, dx, sections, rho0=1000.0, t_from=T_BALANCE, t_to=np.inf, slab=1.0):
+def section_fluxes(snaps, dx, sections, rho0=1000.0, t_from=T_BALANCE, t_to=np.inf, slab=1.0):
     """Time-mean over the snapshots with t_from < t <= t_to of the mass flux through x = const [kg/s]:
     sum over the fluid in a slab of rho0 dx^3 u_x / slab (the particle mass taken as rho0 dx^3,
     within 0.3 % of the lattice masses; snapshots do not store masses)."""
-    import h5py
-
     acc, n = np.zeros(len(sections)), 0
-    for f in sorted((Path(run) / "snapshots").glob("particles_*.h5")):
-        with h5py.File(f, "r") as h:
-            t = float(h.attrs["time"])
-            if t <= t_from or t > t_to + 1e-9:
-                continue
-            k = h["kind"][:] == 0
-            x, u = h["position"][:][k], h["velocity"][:][k, 0]
+    for t, x, u in snaps:
+        if t <= t_from or t > t_to + 1e-9:
+            continue
         for i, xc in enumerate(sections):
             sel = np.abs(x[:, 0] - xc) < 0.5 * slab
             acc[i] += rho0 * dx**3 * u[sel].sum() / slab
@@ -194,7 +190,7 @@ def analyse(label, run, window=(T_BALANCE, np.inf)):
     geo = geometry(rec)
     snaps = read_snapshots(run)
     rows = []
-    for t, x in snaps:
+    for t, x, _ in snaps:
         hpj, xs = jet_height(x, dx, geo)
         rows.append({"time": t, "H_pj": hpj, "x_section": xs, "crest": crest_height(x, geo),
                      "n_fluid": int(x.shape[0])})
@@ -207,7 +203,7 @@ def analyse(label, run, window=(T_BALANCE, np.inf)):
     return {
         "outflow_mode": mode, **mass_balance(run, *window),
         "outlet_depth_m": outlet_depth(snaps, dx, geo["x_out"], *window),
-        "section_flux_kg_s": section_fluxes(run, dx, flux_sections(geo), 1000.0, *window), "geometry": geo,
+        "section_flux_kg_s": section_fluxes(snaps, dx, flux_sections(geo), 1000.0, *window), "geometry": geo,
         "label": label, "run": str(run), "status": rec.get("status"), "dx": dx, "scale": rec.get("scene_config", {})
         .get("provenance", {}).get("scale"), "wall_time_s": rec.get("wall_time_s"), "steps": rec.get("steps"),
         "t_end": rows[-1]["time"], "N_part_max": n_max, "H_pj": max(r["H_pj"] for r in rows),
@@ -223,7 +219,7 @@ def plot_cut(label, res, snaps, path):
     import matplotlib.pyplot as plt
 
     k = res["cut_snapshot"]
-    t, x = snaps[k]
+    t, x, _ = snaps[k]
     dx = res["dx"]
     xs = res["series"][k]["x_section"]
     if xs is None:  # no overturning: the section of the highest crest
@@ -251,7 +247,7 @@ def plot_elevation(label, res, snaps, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    t, x = snaps[-1]
+    t, x, _ = snaps[-1]
     dx = res["dx"]
     b = 2 * dx
     ix = np.floor((x[:, 0] - 0.0) / b).astype(int)

@@ -74,21 +74,19 @@ def run_scene(cfg, out, quiet=False):
     from solver import Simulation
     from solver.parallel import mpi_world_size  # reads the launcher's environment; no mpi4py import
 
-    from .scenes import build_scene
-
-    if mpi_world_size() > 1:  # under mpiexec -n R: slabs along x, one per rank (solver.parallel)
-        from solver.parallel.launch import simulation_factory
-
-        Simulation = simulation_factory()  # noqa: N806
     from .config import SceneError
+    from .scenes import build_scene
 
     try:
         scene = build_scene(cfg)
     except SceneError as exc:  # problems only the translation can see (bodies, open boundaries)
         print(f"shipwave: {exc}", file=sys.stderr)
         raise SystemExit(2)
-    if getattr(scene, "channel", None) is not None and mpi_world_size() == 1:  # open_boundaries serially
-        # (under mpiexec the factory above builds the distributed open-channel loop)
+    if mpi_world_size() > 1:  # under mpiexec -n R: slabs along x, one per rank (the factory picks the loop)
+        from solver.parallel.launch import simulation_factory
+
+        Simulation = simulation_factory()  # noqa: N806
+    elif getattr(scene, "channel", None) is not None:  # open_boundaries: the open-channel time loop
         from solver.open_boundaries import OpenChannelSimulation as Simulation  # noqa: N806
     extra = {"scene_file": str(cfg.source), "scene_config": cfg.to_dict()}
     if cfg.relaxation is not None:  # damped settling at rest before t = 0 (under MPI: on every rank alike)

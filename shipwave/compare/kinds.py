@@ -265,7 +265,7 @@ def compare_jet(run_dir, out_dir, case, window=None, targets=None):
     err = res["H_pj_over_H"] - SEED_H_PJ_OVER_H
     summary = [
         _row("H_pj_over_H_error", err, "H", f"H_pj / H - {SEED_H_PJ_OVER_H:g} (the seed's Table I); H_pj by the "
-             "air-gap rule of shipwave.breaking, 0 if no jet is resolved", targets),
+             "cavity rule of shipwave.breaking, 0 if no jet is resolved", targets),
         _row("H_pj_over_dx", res["H_pj_over_dx"], "1", "plunging-jet height in particle spacings (seed: 12.5 "
              "Break1, 25 Break2)", targets),
         _row("mass_flux_imbalance", res["mass_flux_out_over_in"] - 1.0, "1",

@@ -51,9 +51,15 @@ class OpenChannelSimulation(Simulation):
         self.open.after_step(self.fluid)
         return dt
 
+    def _open_totals(self):
+        """(state with ``totals``, ``mass_in``, ``mass_out``, ``inflow``, ``outflow``, ``velocity``; damped
+        particle count) of the whole run -- here this process's; a distributed run sums its ranks'."""
+        return self.open, self.n_damped
+
     def _measure(self) -> dict:
         row = super()._measure()
-        row.update(self.flux.row(self.open, self.time, self.n_damped))
+        state, n_damped = self._open_totals()
+        row.update(self.flux.row(state, self.time, n_damped))
         return row
 
     @property
@@ -82,9 +88,9 @@ class OpenChannelSimulation(Simulation):
 
     def record(self) -> dict:
         """Open-boundary totals for run.json and reports."""
-        o = self.open
+        o, _ = self._open_totals()
         return {**o.totals, "mass_in": o.mass_in, "mass_out": o.mass_out, "n_inflow_buffer": o.inflow.n,
-                "n_outflow_buffer": o.outflow.n, "inflow_planes": o.n_planes,
+                "n_outflow_buffer": o.outflow.n, "inflow_planes": self.open.n_planes,
                 "outflow_mode": o.outflow.mode}
 
 

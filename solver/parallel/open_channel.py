@@ -33,6 +33,7 @@ from ..open_boundaries.channel import OpenBoundaries
 from ..open_boundaries.counts import take_rows
 from ..open_boundaries.outflow import FreeOutflow
 from ..open_boundaries.rhs import OpenRightHandSide
+from .adopt import adopted
 from .comm import allgather_rows, allreduce_sum
 from .migration import pack, unpack
 from .rhs import DistributedRightHandSide
@@ -44,8 +45,7 @@ class DistributedOpenBoundaries(OpenBoundaries):
     @classmethod
     def adopt(cls, serial: OpenBoundaries, comm, rhs) -> "DistributedOpenBoundaries":
         """The replica of ``serial`` on this rank; ``rhs.decomposition`` says which slab is whose."""
-        self = cls.__new__(cls)
-        self.__dict__.update(serial.__dict__)
+        self = adopted(cls, serial)
         self.comm = comm
         self.rank = comm.Get_rank()
         self._rhs = rhs
@@ -81,8 +81,7 @@ class DistributedFreeOutflow(FreeOutflow):
 
     @classmethod
     def adopt(cls, serial: FreeOutflow, comm) -> "DistributedFreeOutflow":
-        self = cls.__new__(cls)
-        self.__dict__.update(serial.__dict__)
+        self = adopted(cls, serial)
         self.comm = comm
         return self
 
@@ -119,24 +118,16 @@ class DistributedOpenRightHandSide(DistributedRightHandSide, OpenRightHandSide):
 class DistributedOpenChannelSimulation(OpenChannelSimulation, DistributedSimulation):
     """:class:`~solver.open_boundaries.OpenChannelSimulation` over ``comm``'s ranks.
 
-    Method order: the open channel's step (stage times, damping) and count changes wrap the
-    distributed step and decomposition upkeep; outputs and diagnostics are the distributed ones
-    plus the open-channel columns summed over the ranks."""
+    Method order: the open channel's step (stage times, damping), count changes and diagnostics
+    columns wrap the distributed step, decomposition upkeep and reduced diagnostics; the open-channel
+    columns and record read the counters summed over the ranks (:meth:`_open_totals`)."""
 
     rhs_class = DistributedOpenRightHandSide
 
-    def _measure(self) -> dict:
-        row = DistributedSimulation._measure(self)
+    def _open_totals(self):
+        """The open-boundary counters and masses summed over the ranks (collective)."""
         red = self.open.reduced(self.n_damped)
-        row.update(self.flux.row(red, self.time, red.n_damped))
-        return row
-
-    def record(self) -> dict:
-        """Open-boundary totals summed over the ranks (collective)."""
-        red = self.open.reduced()
-        o = self.open
-        return {**red.totals, "mass_in": red.mass_in, "mass_out": red.mass_out, "n_inflow_buffer": o.inflow.n,
-                "n_outflow_buffer": o.outflow.n, "inflow_planes": o.n_planes, "outflow_mode": o.outflow.mode}
+        return red, red.n_damped
 
 
 __all__ = ["DistributedOpenBoundaries", "DistributedOpenRightHandSide", "DistributedOpenChannelSimulation", "DistributedFreeOutflow"]

@@ -24,6 +24,7 @@ import numpy as np
 
 from ..neighbours import NeighbourTable, build_table
 from ..rhs import RightHandSide
+from .adopt import adopted
 from .comm import LEFT, RIGHT, NeighbourExchange, allreduce_max
 from .decomposition import DecompositionError
 from .halo import Halo, select
@@ -47,8 +48,7 @@ class DistributedRightHandSide(RightHandSide):
             # a particle's element terms need the wall pressure of elements within R, i.e. the fluid
             # within 2R: only the wide halo holds it (the narrow one would need an exchange of p_s)
             raise ValueError("a scene with boundary-integral bodies needs halo='wide'")
-        self = cls.__new__(cls)
-        self.__dict__.update(serial.__dict__)
+        self = adopted(cls, serial)
         self.comm = comm
         self.ex = NeighbourExchange(comm)
         self.decomposition = decomposition

@@ -74,7 +74,7 @@ def _write_run(run, t_end=5.75, flux_in=100.0, flux_out=97.0):
         v = np.zeros_like(x)
         v[:, 0] = 6.264
         with h5py.File(run / "snapshots" / f"particles_{k:08d}.h5", "w") as f:
-            f.attrs["time"] = ts
+            f.attrs["time"], f.attrs["step"] = ts, k
             f["position"], f["velocity"] = x, v
             f["kind"] = np.zeros(x.shape[0], dtype=np.int8)
     return rec
