@@ -75,8 +75,8 @@ def main(argv=None):
     ap.add_argument("--modes", nargs="*", default=["wide"])
     ap.add_argument("--serial", action="store_true")
     ap.add_argument("--work-balance", action="store_true",
-                    help="with --sizes: also run the largest size balanced on measured work (balance='work'): "
-                         "<wide>_<size>ranks_work.npz")
+                    help="with --sizes: also run the largest size balanced on work (balance='work', metered by "
+                         "pair interactions, LAST_RANK_PAIR_COST times dearer on the last rank): <wide>_<size>ranks_work.npz")
     ap.add_argument("--sizes", type=int, nargs="*", default=None,
                     help="run on sub-communicators of these sizes in turn (one launch, compiled once); the "
                          "output names get the size: <mode>_<size>ranks.npz")
@@ -133,6 +133,25 @@ def sleeping_barrier(comm):
         time.sleep(0.01)
 
 
+#: the cost of one pair interaction on the last rank relative to the others in the work-balanced run:
+#: a deterministic stand-in for the measured seconds (on 3 ranks over 2 cores those are noise).  The
+#: last rank, because the first two already sit at the minimum slab width when balanced by count
+LAST_RANK_PAIR_COST = 3.0
+
+
+def metered(DistributedSimulation):
+    """DistributedSimulation whose "measured work" is its pair interactions, LAST_RANK_PAIR_COST times
+    dearer on the last rank (a slow node): balance='work' must then give that rank about
+    1/LAST_RANK_PAIR_COST of the particles of the others -- reproducibly, which the wall-clock meter on
+    an oversubscribed machine is not."""
+
+    class MeteredWork(DistributedSimulation):
+        def _compute_seconds(self):
+            return 1e-9 * self.rhs.pairs_evaluated * (LAST_RANK_PAIR_COST if self.rank == self.comm.Get_size() - 1 else 1.0)
+
+    return MeteredWork
+
+
 def run_sizes(a, comm, out, n1, n2, Simulation, DistributedSimulation):
     """Each size in ``a.sizes`` on the first ``size`` ranks (the others wait, sleeping), then the serial run."""
     rank = comm.Get_rank()
@@ -141,7 +160,8 @@ def run_sizes(a, comm, out, n1, n2, Simulation, DistributedSimulation):
         sub = comm.Split(0 if rank < size else 1, rank)
         if rank < size:
             scene = SCENES[a.scene]()
-            sim = DistributedSimulation(scene, 1.0, sub, halo="wide", rebalance_threshold=np.inf,
+            cls = metered(DistributedSimulation) if balance == "work" else DistributedSimulation
+            sim = cls(scene, 1.0, sub, halo="wide", rebalance_threshold=np.inf,
                                         cuts=decomposition_cuts(scene, size, "wide", SKEWED[size]),
                                         balance=balance, progress_interval_s=0)
             cuts_before = sim.decomposition.cuts.copy()
@@ -152,6 +172,7 @@ def run_sizes(a, comm, out, n1, n2, Simulation, DistributedSimulation):
             for _ in range(n2):
                 sim.advance()
             g = sim.gather()
+            counts = np.array(sub.allgather(sim.fluid.n))
             if rank == 0:
                 forces = sim.body_forces() if getattr(sim.rhs, "bodies", None) is not None else {}
                 extra = {f"force_{k}": np.concatenate(v) for k, v in forces.items()}
@@ -159,7 +180,7 @@ def run_sizes(a, comm, out, n1, n2, Simulation, DistributedSimulation):
                 save(out / f"{name}.npz", g, time=sim.time, steps=sim.step,
                      migrated_before_rebalance=migrated_before, migrated=sim.migrated, rebalances=sim.rebalances,
                      rebalance_moved=sim.rebalance_moved, cuts_before=cuts_before,
-                     cuts_after=sim.decomposition.cuts, **extra)
+                     cuts_after=sim.decomposition.cuts, counts=counts, **extra)
             elif getattr(sim.rhs, "bodies", None) is not None:
                 sim.body_forces()  # collective
         sleeping_barrier(comm)  # idle ranks sleep instead of spinning on the 2 cores

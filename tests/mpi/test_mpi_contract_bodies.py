@@ -44,11 +44,18 @@ def test_wall_elements_same_state_and_force_as_serial(runs, ranks):
 
 
 def test_balancing_on_measured_work_gives_the_serial_state(runs):
-    """balance='work': the cuts follow each rank's measured compute time instead of its particle
-    count -- a different decomposition, the same physics."""
+    """balance='work': the cuts follow each rank's measured work instead of its particle count -- a
+    different decomposition, the same physics.  The work is metered by pair interactions, 3x dearer on
+    the last rank (contract_run.metered), so the outcome is reproducible: that rank ends with far fewer
+    particles."""
     run, serial = runs["3_work"], runs["serial"]
     d = relative_differences(run, serial)
     assert d["x"] < 1e-10 and d["v"] < 1e-8 and d["rho"] < 1e-10, d
     f, fs = run["force_box"][:3], serial["force_box"][:3]
     assert np.abs(f - fs).max() < 1e-9 * np.linalg.norm(fs), (f, fs)
     assert int(run["rebalances"]) >= 1 and not np.array_equal(run["cuts_before"], run["cuts_after"])
+    n = run["counts"]
+    print(f"work-balanced counts per rank {n.tolist()} (the last rank's pairs cost 3x)")  # pytest -rP
+    # balanced work: n0 ~ n1 ~ 3 n2 (the half-cell granularity and the surface's fewer pairs per particle
+    # blur it); the count balance gives n0 ~ n1 ~ n2 (816, 768, 816)
+    assert n[2] < 0.6 * n[:2].min(), n
