@@ -176,30 +176,13 @@ def launch(name, ranks, threads, extra, a):
     return res
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--dx", type=float, default=0.00215, help="particle spacing [m] (0.00215: 196 788 particles)")
-    ap.add_argument("--steps", type=int, default=5)
-    ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "mpi_scaling.json")
-    ap.add_argument("--only", nargs="*", default=None, help="run only these configurations")
-    ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
-    ap.add_argument("--mpi", action="store_true", help=argparse.SUPPRESS)
-    ap.add_argument("--halo", default="wide", help=argparse.SUPPRESS)
-    ap.add_argument("--threshold", type=float, default=0.1, help=argparse.SUPPRESS)
-    ap.add_argument("--skew", action="store_true", help=argparse.SUPPRESS)
-    a = ap.parse_args(argv)
-    if a.worker:
-        return worker(a)
-    results = []
-    for name, ranks, threads, extra in CONFIGS:
-        if a.only and name not in a.only:
-            continue
-        print(f"running {name} (load average {os.getloadavg()[0]:.2f}) ...", flush=True)
-        results.append(launch(name, ranks, threads, extra, a))
+def print_table(results, title):
+    """Markdown table of one round; adds each run's efficiency against this round's 1x1 and 1x2."""
     by = {r["config"]: r for r in results}
     t11 = by.get("1x1", {}).get("step_median_s")
     t12 = by.get("1x2", {}).get("step_median_s")
-    print("\n| config | step [s] | E vs 1x1 | speed-up vs 1x2 | comm share (mean / max rank) | rebalance share | load avg | steal |")
+    print(f"\n{title}\n\n| config | step [s] | E vs 1x1 | speed-up vs 1x2 | comm share (mean / max rank) | "
+          "rebalance share | load avg | steal |")
     print("|---|---|---|---|---|---|---|---|")
     for r in results:
         p = r["ranks"] * r["threads"]
@@ -211,8 +194,54 @@ def main(argv=None):
         spd = f"{r['speedup_vs_1x2']:.2f}" if t12 else "-"
         print(f"| {r['config']} | {r['step_median_s']:.3f} | {eff} | {spd} | {comm} | {reb} | "
               f"{r['loadavg_1min_start']:.2f} | {100 * r['steal_fraction']:.1f} % |")
+
+
+def print_summary(rounds):
+    """Per configuration: median step over the rounds and the median and range of the paired efficiency."""
+    print("\nover the rounds\n\n| config | step [s] median (range) | E vs 1x1 of the same round: median (range) | "
+          "largest steal |")
+    print("|---|---|---|---|")
+    for name in [r["config"] for r in rounds[0]]:
+        runs = [r for rs in rounds for r in rs if r["config"] == name]
+        steps = [r["step_median_s"] for r in runs]
+        effs = [r["efficiency_vs_1x1"] for r in runs if r["efficiency_vs_1x1"] is not None]
+        e = (f"{100 * statistics.median(effs):.0f} % ({100 * min(effs):.0f}-{100 * max(effs):.0f} %)"
+             if effs else "-")
+        print(f"| {name} | {statistics.median(steps):.3f} ({min(steps):.3f}-{max(steps):.3f}) | {e} | "
+              f"{100 * max(r['steal_fraction'] for r in runs):.1f} % |")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--dx", type=float, default=0.00215, help="particle spacing [m] (0.00215: 196 788 particles)")
+    ap.add_argument("--steps", type=int, default=5)
+    ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "mpi_scaling.json")
+    ap.add_argument("--only", nargs="*", default=None, help="run only these configurations")
+    ap.add_argument("--rounds", type=int, default=1,
+                    help="run the configurations this many times, interleaved; report the median over rounds of "
+                         "each round's efficiency (each 2-core run against the 1x1 of its own round)")
+    ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument("--mpi", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument("--halo", default="wide", help=argparse.SUPPRESS)
+    ap.add_argument("--threshold", type=float, default=0.1, help=argparse.SUPPRESS)
+    ap.add_argument("--skew", action="store_true", help=argparse.SUPPRESS)
+    a = ap.parse_args(argv)
+    if a.worker:
+        return worker(a)
+    configs = [c for c in CONFIGS if not a.only or c[0] in a.only]
+    rounds = []  # the configurations interleaved, round after round: a drift of the shared machine hits all
+    for k in range(a.rounds):
+        results = []
+        for name, ranks, threads, extra in configs:
+            print(f"round {k + 1}/{a.rounds}: running {name} (load average {os.getloadavg()[0]:.2f}) ...", flush=True)
+            results.append({**launch(name, ranks, threads, extra, a), "round": k + 1})
+        rounds.append(results)
+        print_table(results, f"round {k + 1}")
+    if a.rounds > 1:
+        print_summary(rounds)
+    results = rounds[0] if a.rounds == 1 else [r for rs in rounds for r in rs]
     a.out.parent.mkdir(parents=True, exist_ok=True)
-    meta = {"dx": a.dx, "steps": a.steps, "scene": str(SCENE.relative_to(ROOT)), "cpus": os.cpu_count(),
+    meta = {"dx": a.dx, "steps": a.steps, "rounds": a.rounds, "scene": str(SCENE.relative_to(ROOT)), "cpus": os.cpu_count(),
             "date_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
     a.out.write_text(json.dumps({"meta": meta, "results": results}, indent=1))
     print(f"\nwrote {a.out}")

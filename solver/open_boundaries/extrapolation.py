@@ -46,7 +46,7 @@ def make_mirror_sums(kernel_value):
     """The loop of the mirror-node sums for a kernel's ``value(r2, inv_h)`` (one compiled loop per kernel)."""
 
     @njit(parallel=True, fastmath=True)
-    def mirror_sums(x_m, x_src, v_src, rho_src, V_src, nbr, cnt, inv_h, r2max, G, sums):
+    def mirror_sums(x_m, x_src, v_src, rho_src, V_src, nbr, nbr_start, inv_h, r2max, G, sums):
         """Write the :data:`N_SUMS` sums of each node ``x_m[b]`` over its sources into ``sums[b]``."""
         for b in prange(x_m.shape[0]):
             xm0 = x_m[b, 0]
@@ -55,8 +55,9 @@ def make_mirror_sums(kernel_value):
             s = 0.0
             u0 = u1 = u2 = 0.0
             r = 0.0
-            for k in range(cnt[b]):
-                j = nbr[b, k]
+            row = nbr[nbr_start[b]:nbr_start[b + 1]]  # a view: k from 0, no wraparound test
+            for k in range(row.shape[0]):
+                j = row[k]
                 rx = xm0 - x_src[j, 0]
                 ry = xm1 - x_src[j, 1]
                 rz = xm2 - x_src[j, 2]

@@ -18,7 +18,7 @@ import time
 import numpy as np
 
 from ..boundaries import MirrorWalls
-from ..neighbours import build_table
+from ..neighbours import build_table, lattice_row_estimate
 from ..rhs import RightHandSide
 from ..terms import Gravity
 from .counts import GrowingArrays
@@ -68,11 +68,8 @@ class OpenRightHandSide(RightHandSide):
         self.n_ghost = self.walls.select(x_fluid, reach) if self.walls is not None else 0
         self._allocate(n, self.n_ghost + self._imposed_rows(n, reach))
         self._load(x_fluid, v, rho, m)
-        if self.table is not None:
-            width = int(self.table.count.max() * 1.05) + 8
-        else:
-            width = int(4.18879 * (reach / self.dx) ** 3 * 1.05) + 8
-        self.table = build_table(self.x[:n], self.x, reach, width_hint=width)
+        self.table = build_table(self.x[:n], self.x, reach, previous=self.table,
+                                 width_hint=lattice_row_estimate(reach, self.dx))
         if self.bodies is not None:
             self.bodies.rebuild(self.x[:n], self.x)
         self.x_build = x_fluid.copy()

@@ -22,7 +22,7 @@ import time
 
 import numpy as np
 
-from ..neighbours import NeighbourTable, build_table
+from ..neighbours import build_table, lattice_row_estimate
 from ..rhs import RightHandSide
 from .adopt import adopted
 from .comm import LEFT, RIGHT, NeighbourExchange, allreduce_max
@@ -115,15 +115,8 @@ class DistributedRightHandSide(RightHandSide):
         self.v[:nf] = rest[:, 0:3]
         self.rho[:nf] = rest[:, 3]
         self._finish_load()
-        nd = self.n_dest1
-        if nd == 0:
-            self.table = NeighbourTable(np.empty((0, 8), dtype=np.int32), np.empty(0, dtype=np.int32), reach)
-        else:
-            if self.table is not None and self.table.count.size:
-                width = int(self.table.count.max() * 1.05) + 8
-            else:
-                width = int(4.18879 * (reach / self.dx) ** 3 * 1.05) + 8
-            self.table = build_table(self.x[:nd], self.x, reach, width_hint=width)
+        self.table = build_table(self.x[:self.n_dest1], self.x, reach, previous=self.table,
+                                 width_hint=lattice_row_estimate(reach, self.dx))
         if self.bodies is not None:
             # particle -> element lists for the owned rows (pass-2 destinations), element -> particle
             # lists over every local row: with the wide halo an element within R of an owned particle
@@ -181,7 +174,7 @@ class DistributedRightHandSide(RightHandSide):
         self.timers["ghosts_and_eos"] += t1 - t0
         if self.needs_gradient:
             if self.n_dest1:
-                self._grad_pass(self.n_dest1, self.x, self.rho, self.V, t.index, t.count, self.inv_h, r2max,
+                self._grad_pass(self.n_dest1, self.x, self.rho, self.V, t.index, t.start, self.inv_h, r2max,
                                 self.grad, self.lam, self.fallback)
             self.fallback_count = int(self.fallback[:n].sum())
             if self.halo_cells == 1:
@@ -197,11 +190,11 @@ class DistributedRightHandSide(RightHandSide):
             self.bodies.update_pressure(self.x, self.p, self.rho, self.V, self.inv_h)
             self.timers["wall_pressure"] += time.perf_counter() - tw
             if n:
-                self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.count,
+                self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.start,
                                  self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs,
                                  *self.bodies.element_arrays(), self.gamma)
         elif n:
-            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.count,
+            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.start,
                              self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs)
         self.pairs_evaluated += int(self.npairs[:n].sum()) * (2 if self.needs_gradient else 1)
         self.timers["pass2"] += time.perf_counter() - t2

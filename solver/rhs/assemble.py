@@ -4,7 +4,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..neighbours import build_table
+from ..neighbours import build_table, lattice_row_estimate
 from ..boundaries.boundary_integrals import make_element_sums
 from .force_pass import fuse_bodies, fuse_pairs, make_force_pass
 from .force_pass_walls import make_force_pass_walls
@@ -92,13 +92,9 @@ class RightHandSide:
         self.n_ghost = self.walls.select(x_fluid, reach) if self.walls is not None else 0
         self._allocate(n, self.n_ghost)
         self._load(x_fluid, v, rho, m)
-        # row width: the previous build's largest row plus 5 %, or first the lattice estimate of the
-        # count within R + skin (the table widens itself if a row overflows)
-        if self.table is not None:
-            width = int(self.table.count.max() * 1.05) + 8
-        else:
-            width = int(4.18879 * (reach / self.dx) ** 3 * 1.05) + 8
-        self.table = build_table(self.x[:n], self.x, reach, width_hint=width)
+        # sized by the previous table (or first by the lattice estimate); it grows itself when short
+        self.table = build_table(self.x[:n], self.x, reach, previous=self.table,
+                                 width_hint=lattice_row_estimate(reach, self.dx))
         if self.bodies is not None:
             self.bodies.rebuild(self.x[:n], self.x)
         self.x_build = x_fluid.copy()
@@ -146,7 +142,7 @@ class RightHandSide:
         t1 = time.perf_counter()
         self.timers["ghosts_and_eos"] += t1 - t0
         if self.needs_gradient:
-            self._grad_pass(n, self.x, self.rho, self.V, t.index, t.count, self.inv_h, r2max,
+            self._grad_pass(n, self.x, self.rho, self.V, t.index, t.start, self.inv_h, r2max,
                             self.grad, self.lam, self.fallback)
             self.fallback_count = int(self.fallback.sum())
             if self.walls is not None and self.n_ghost:
@@ -154,13 +150,13 @@ class RightHandSide:
         t2 = time.perf_counter()
         self.timers["pass1"] += t2 - t1
         if self.bodies is None:
-            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.count,
+            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.start,
                              self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs)
         else:
             tw = time.perf_counter()
             self.bodies.update_pressure(self.x, self.p, self.rho, self.V, self.inv_h)
             self.timers["wall_pressure"] += time.perf_counter() - tw
-            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.count,
+            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.start,
                              self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs,
                              *self.bodies.element_arrays(), self.gamma)
         # pass 1 visits the same pairs as pass 2: count them for each pass that ran
@@ -173,7 +169,9 @@ class RightHandSide:
         self.bodies.update_pressure(self.x, self.p, self.rho, self.V, self.inv_h)
 
     def memory_bytes(self) -> int:
-        """Bytes held by the particle arrays and the neighbour table."""
-        arrays = [self.x, self.v, self.rho, self.p, self.V, self.grad, self.lam, self.fallback, self.npairs]
+        """Bytes held by the particle arrays (with the positions at the last build and the wall Shepard
+        factors) and the neighbour table."""
+        arrays = [self.x, self.v, self.rho, self.p, self.V, self.grad, self.lam, self.fallback, self.npairs,
+                  self.gamma] + ([self.x_build] if self.x_build is not None else [])
         return sum(a.nbytes for a in arrays) + (self.table.nbytes() if self.table is not None else 0)
 

@@ -12,7 +12,7 @@ def make_force_pass(grad_factor, pair, body):
     """Build the pass-2 loop for a kernel, a fused pair function and a fused body force."""
 
     @njit(parallel=True, fastmath=True)
-    def force_pass(n_dest, x, v, rho, p, V, grad, nbr, cnt, inv_h, r2max, par, drho, acc, npairs):
+    def force_pass(n_dest, x, v, rho, p, V, grad, nbr, nbr_start, inv_h, r2max, par, drho, acc, npairs):
         for i in prange(n_dest):
             xi = x[i, 0]
             yi = x[i, 1]
@@ -24,8 +24,9 @@ def make_force_pass(grad_factor, pair, body):
             ay = 0.0
             az = 0.0
             n = 0
-            for k in range(cnt[i]):
-                j = nbr[i, k]
+            row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view: k from 0, no wraparound test
+            for k in range(row.shape[0]):
+                j = row[k]
                 rx = xi - x[j, 0]
                 ry = yi - x[j, 1]
                 rz = zi - x[j, 2]

@@ -37,7 +37,7 @@ def make_force_pass_walls(grad_factor, pair_renorm, pair_plain, body, element_su
     """Build the wall-aware pass-2 loop (one write per particle, no atomics)."""
 
     @njit(parallel=True, fastmath=True)
-    def force_pass(n_dest, x, v, rho, p, V, grad, nbr, cnt, inv_h, r2max, par, drho, acc, npairs,
+    def force_pass(n_dest, x, v, rho, p, V, grad, nbr, nbr_start, inv_h, r2max, par, drho, acc, npairs,
                    estart, eidx, ec, en, et1, et2, ehalf, earea, ep, gamma):
         for i in prange(n_dest):
             xi = x[i, 0]
@@ -50,8 +50,9 @@ def make_force_pass_walls(grad_factor, pair_renorm, pair_plain, body, element_su
             dp = qx = qy = qz = 0.0  # plain group
             sx = sy = sz = 0.0  # sum grad W V (for the difference form)
             n = 0
-            for k in range(cnt[i]):
-                j = nbr[i, k]
+            row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view: k from 0, no wraparound test
+            for k in range(row.shape[0]):
+                j = row[k]
                 rx = xi - x[j, 0]
                 ry = yi - x[j, 1]
                 rz = zi - x[j, 2]

@@ -25,7 +25,7 @@ def make_gradient_pass(grad_factor):
     """Build the pass-1 loop for a kernel's gradient factor."""
 
     @njit(parallel=True, fastmath=True)
-    def gradient_pass(n_dest, x, rho, V, nbr, cnt, inv_h, r2max, grad, lam, fallback):
+    def gradient_pass(n_dest, x, rho, V, nbr, nbr_start, inv_h, r2max, grad, lam, fallback):
         for i in prange(n_dest):
             xi = x[i, 0]
             yi = x[i, 1]
@@ -34,8 +34,9 @@ def make_gradient_pass(grad_factor):
             b00 = b01 = b02 = b11 = b12 = b22 = 0.0
             g0 = g1 = g2 = 0.0
             n = 0
-            for k in range(cnt[i]):
-                j = nbr[i, k]
+            row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view: k from 0, no wraparound test
+            for k in range(row.shape[0]):
+                j = row[k]
                 rx = xi - x[j, 0]
                 ry = yi - x[j, 1]
                 rz = zi - x[j, 2]

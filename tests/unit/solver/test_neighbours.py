@@ -7,7 +7,7 @@ from solver.neighbours import brute_force_pairs, build_table
 
 def table_pairs(x_dest, x_src, radius, width_hint=4):
     t = build_table(x_dest, x_src, radius, width_hint=width_hint)
-    return sorted((i, int(j)) for i in range(x_dest.shape[0]) for j in t.index[i, : t.count[i]])
+    return sorted((i, int(j)) for i in range(x_dest.shape[0]) for j in t.row(i))
 
 
 def test_random_points_match_brute_force():
@@ -31,6 +31,29 @@ def test_destinations_subset_and_overflow_growth():
     dest = src[:300]
     # width_hint far too small: the table must grow, not drop neighbours
     assert table_pairs(dest, src, 0.15, width_hint=1) == brute_force_pairs(dest, src, 0.15)
+
+
+def test_many_blocks_from_a_short_estimate():
+    """More rows than one scratch block, sized by a previous table of far fewer neighbours: the packed
+    index must grow (more than once) and the scratch widen in a later block, dropping nothing."""
+    from solver.neighbours.verlet import BLOCK
+
+    rng = np.random.default_rng(4)
+    x = rng.uniform(0, 1, size=(2 * BLOCK + 700, 3))
+    x = x[np.argsort(x[:, 0])]  # rows in x order: the densest block comes last
+    x[-600:] = 0.95 + 0.05 * rng.uniform(0, 1, size=(600, 3))  # a cluster in the last block
+    sparse = build_table(x, x, 0.02)
+    t = build_table(x, x, 0.08, previous=sparse)
+    assert t.start[-1] > 4 * sparse.start[-1] and t.start.shape == (x.shape[0] + 1,)
+    got = sorted((i, int(j)) for i in range(x.shape[0]) for j in t.row(i))
+    assert got == brute_force_pairs(x, x, 0.08)
+    assert t.nbytes() < 1.1 * 4 * t.n_entries + t.start.nbytes + 4 * 64  # packed: at most the spare
+
+
+def test_empty_destinations():
+    x = np.random.default_rng(5).uniform(0, 1, size=(50, 3))
+    t = build_table(x[:0], x, 0.2)
+    assert t.n_entries == 0 and t.start.tolist() == [0]
 
 
 def test_clustered_points():
