@@ -1,12 +1,12 @@
 """Compressed (CSR) neighbour lists between two point sets: particles and surface elements.
 
-The particle-particle table (:mod:`.verlet`) is fixed-width because every
-fluid particle has about the same number of neighbours.  Between particles and
-wall elements the counts are very uneven -- most particles are far from any
-body and have none -- so the lists are stored compressed: the sources near
-destination ``i`` are ``index[start[i]:start[i+1]]``.  Two parallel passes
-over the destinations (count, then fill after a prefix sum), each writing only
-its own row: no atomics.
+The sources near destination ``i`` are ``index[start[i]:start[i+1]]``, as in
+the particle-particle table (:mod:`.verlet`), but built differently: between
+particles and wall elements the counts are very uneven -- most particles are
+far from any body and have none -- so no scratch width fits; and the
+destinations may lie outside the source grid.  Two parallel passes over the
+destinations (count, then fill after a prefix sum), each writing only its own
+row: no atomics.
 """
 from dataclasses import dataclass
 

@@ -13,12 +13,9 @@ force, so it is the effective gravity of the accelerating frame).
 The base class's fluid ghosts keep the offset ``n_fluid`` so its pass-1 ghost
 gradient update is untouched; the buffer block follows them.
 """
-import time
-
 import numpy as np
 
 from ..boundaries import MirrorWalls
-from ..neighbours import build_table, lattice_row_estimate
 from ..rhs import RightHandSide
 from ..terms import Gravity
 from .counts import GrowingArrays
@@ -60,21 +57,6 @@ class OpenRightHandSide(RightHandSide):
                                           "npairs": ((), np.int64), "gamma": ((), float)})
 
     # ------------------------------------------------------------------ neighbours
-    def rebuild(self, x_fluid, v, rho, m) -> None:
-        """Ghosts of fluid and buffer rows and the neighbour table of the fluid rows at ``open.time``."""
-        t0 = time.perf_counter()
-        n = x_fluid.shape[0]
-        reach = self.radius + self.skin
-        self.n_ghost = self.walls.select(x_fluid, reach) if self.walls is not None else 0
-        self._allocate(n, self.n_ghost + self._imposed_rows(n, reach))
-        self._load(x_fluid, v, rho, m)
-        self.table = build_table(self.x[:n], self.x, reach, previous=self.table,
-                                 width_hint=lattice_row_estimate(reach, self.dx))
-        if self.bodies is not None:
-            self.bodies.rebuild(self.x[:n], self.x)
-        self.x_build = x_fluid.copy()
-        self.timers["neighbours"] += time.perf_counter() - t0
-
     def _imposed_rows(self, n_rows, reach) -> int:
         """Choose the buffer rows and their mirror ghosts at ``open.time`` for a build over ``n_rows``
         fluid rows (whose ghosts, ``n_ghost``, are already chosen); returns the rows they take."""

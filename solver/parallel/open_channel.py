@@ -107,9 +107,6 @@ class DistributedOpenRightHandSide(DistributedRightHandSide, OpenRightHandSide):
         self.open = DistributedOpenBoundaries.adopt(serial.open, comm, self)
         return self
 
-    def _imposed_rows(self, n_rows, reach) -> int:
-        return OpenRightHandSide._imposed_rows(self, n_rows, reach)
-
     def _finish_load(self):
         DistributedRightHandSide._finish_load(self)
         self._load_imposed()

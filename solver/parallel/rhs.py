@@ -125,10 +125,6 @@ class DistributedRightHandSide(RightHandSide):
         self.x_build = x_owned.copy()
         self.timers["neighbours"] += time.perf_counter() - t0
 
-    def _imposed_rows(self, n_rows, reach) -> int:
-        """Source rows after the ghosts that no rank owns (none here; open channels: the buffers)."""
-        return 0
-
     def _check_reach(self, lo, hi, w):
         """The halo must come from the two adjacent slabs only: the slab beyond a neighbour must lie
         farther than the halo width (plus the skin the particles may still move) from our particles."""

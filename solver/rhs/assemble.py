@@ -90,7 +90,7 @@ class RightHandSide:
         n = x_fluid.shape[0]
         reach = self.radius + self.skin
         self.n_ghost = self.walls.select(x_fluid, reach) if self.walls is not None else 0
-        self._allocate(n, self.n_ghost)
+        self._allocate(n, self.n_ghost + self._imposed_rows(n, reach))
         self._load(x_fluid, v, rho, m)
         # sized by the previous table (or first by the lattice estimate); it grows itself when short
         self.table = build_table(self.x[:n], self.x, reach, previous=self.table,
@@ -99,6 +99,11 @@ class RightHandSide:
             self.bodies.rebuild(self.x[:n], self.x)
         self.x_build = x_fluid.copy()
         self.timers["neighbours"] += time.perf_counter() - t0
+
+    def _imposed_rows(self, n_rows, reach) -> int:
+        """Source rows after the ghosts whose state is imposed, not integrated (none here; open
+        channels: the inflow/outflow buffers and their ghosts); chosen at a build over ``n_rows``."""
+        return 0
 
     def max_displacement(self, x_fluid: np.ndarray) -> float:
         """Largest distance a fluid particle moved since the last rebuild [m]."""
