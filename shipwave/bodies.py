@@ -76,17 +76,18 @@ def _check_file_element_size(cfg, j, b, hull):
         key=f"bodies[{j}].file")
 
 
-def remove_inside(fluid: FluidParticles, elements, dx: float) -> FluidParticles:
-    """The fluid particles outside every closed body and at least dx/2 from every element.
+def remove_inside(fluid: FluidParticles, elements, gap: float) -> FluidParticles:
+    """The fluid particles outside every closed body and at least ``gap`` [m] from every element.
 
     Inside test: generalised winding number > 0.5 (method_notes §4.5).  The
-    dx/2 gap is the lattice's own half spacing; a relative 1e-6 tolerance keeps
-    a lattice plane that lies exactly dx/2 from a face (round-off must not decide).
+    scenes' gap is ``numerics.body_fill_gap`` x dx (default dx/2, the lattice's
+    own half spacing); a relative 1e-6 tolerance keeps a lattice plane that lies
+    exactly at the gap from a face (round-off must not decide).
     """
     if elements is None:
         return fluid
     inside = elements.winding_number(fluid.x) > 0.5
-    near = elements.distance_below(fluid.x, 0.5 * dx * (1.0 - 1e-6))
+    near = elements.distance_below(fluid.x, gap * (1.0 - 1e-6)) if gap > 0 else np.zeros(fluid.n, dtype=bool)
     keep = ~(inside | near)
     return FluidParticles(fluid.x[keep], fluid.v[keep], fluid.rho[keep], fluid.m[keep],
                           np.arange(int(keep.sum()), dtype=np.int64))

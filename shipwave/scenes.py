@@ -48,7 +48,7 @@ def build_scene(cfg) -> Scene:
         first += blk.n
         blocks.append(blk)
     bodies = body_elements(cfg)
-    fluid = remove_inside(concatenate(blocks), bodies, num.dx)
+    fluid = remove_inside(concatenate(blocks), bodies, num.body_fill_gap * num.dx)
     walls = None
     if cfg.walls:
         walls = MirrorWalls([WallPlane.of(w.axis, w.side, w.position) for w in cfg.walls], phys.gravity)

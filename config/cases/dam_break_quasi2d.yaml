@@ -69,6 +69,7 @@ numerics:                          # required section
   neighbour_skin: 0.05             # Verlet skin / kernel support radius, [0, 1]; default 0.05
   density_bound: 0.2               # stop if max |rho - rho0|/rho0 exceeds this, (0, 1]; default 0.2
   body_pressure_form: symmetric    # next to bodies: symmetric | difference; default symmetric
+  body_fill_gap: 0.5               # the fill keeps particles >= this x dx from bodies (default 0.5)
 
 run:                               # required section
   t_end: 0.3                       # physical end time, s, > 0; REQUIRED

@@ -126,6 +126,7 @@ class Numerics:
     neighbour_skin: float   # fraction of the kernel support radius
     density_bound: float    # max |rho-rho0|/rho0
     body_pressure_form: str = "symmetric"  # "symmetric" | "difference" (next to bodies)
+    body_fill_gap: float = 0.5  # fraction of dx: the fill keeps particles at least this far from bodies
 
     @property
     def h(self) -> float:

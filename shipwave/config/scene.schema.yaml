@@ -460,6 +460,20 @@ properties:
           and blew up at the SPHERIC Test 2 impact; docs/validation.md).  Default
           symmetric.
         x-fix: "use symmetric or difference"
+      body_fill_gap:
+        type: number
+        minimum: 0
+        maximum: 1
+        default: 0.5
+        description: >-
+          The initial fill keeps a fluid particle only if it lies outside every
+          body and at least this fraction of dx from its surface, in [0, 1].
+          Default 0.5 (the lattice's half spacing).  On the Wigley hull at
+          dx = T/4, 0, 0.25 and 0.5 moved the time-mean hull force between
+          0.94 and 1.01 of rho0 g V, none within 2 % at every instant
+          (docs/validation.md).
+        x-fix: "give a fraction of dx between 0 and 1"
+        examples: [0.5]
         examples: [symmetric]
   run:
     type: object

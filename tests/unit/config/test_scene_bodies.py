@@ -99,3 +99,36 @@ def test_a_hull_file_meshed_for_a_coarser_run_is_refused(tmp_path):
     fine = load_scene(write_scene(tmp_path, _with_body({"name": "cube", "file": "cube.h5"}), "coarse.yaml"),
                       scale=4.0)  # h = 0.0532 m: the same file is fine
     assert build_scene(fine).bodies.n > 0
+
+
+def test_body_fill_gap_sets_how_close_the_fill_comes_to_a_body(tmp_path):
+    """numerics.body_fill_gap: the fill keeps particles outside the body and at least gap x dx from it.
+    A box whose faces lie a quarter spacing off the lattice planes: gap 0.5 drops the plane 0.25 dx from
+    each face, gap 0.2 keeps it; no kept particle is inside or closer than the gap."""
+    import numpy as np
+
+    from shipwave.scenes import build_scene
+
+    def fill(gap):
+        d = _with_body({"name": "cube", "box": {"min": [0.0475, 0.0475, 0.0475], "max": [0.0825, 0.0825, 0.0825]}})
+        if gap is not None:
+            d["numerics"]["body_fill_gap"] = gap
+        cfg = load_scene(write_scene(tmp_path, d))
+        return cfg, build_scene(cfg)
+
+    cfg, default = fill(None)
+    assert cfg.numerics.body_fill_gap == 0.5
+    _, near = fill(0.2)
+    dx = cfg.numerics.dx
+    for gap, scene in ((0.5, default), (0.2, near)):
+        assert not scene.bodies.distance_below(scene.fluid.x, gap * dx * (1 - 1e-6)).any()
+    # the lattice plane x = 0.045 m lies 0.25 dx in front of the face x = 0.0475 m: across that face
+    # (y, z within it) gap 0.5 drops it, gap 0.2 keeps all 9 of its particles there
+    def on_plane(scene):
+        x = scene.fluid.x
+        return int(((np.abs(x[:, 0] - 0.045) < 1e-9) & (np.abs(x[:, 1:] - 0.065) < 0.0175).all(axis=1)).sum())
+    assert on_plane(default) == 0 and on_plane(near) == 9
+    assert near.fluid.n > default.fluid.n
+    with pytest.raises(SceneError) as err:
+        load_scene(write_scene(tmp_path, {**base_scene(), "numerics": {**base_scene()["numerics"], "body_fill_gap": 1.5}}))
+    assert "numerics.body_fill_gap" in str(err.value)
