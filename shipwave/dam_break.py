@@ -6,7 +6,6 @@ dimensionless time :math:`T = t\sqrt{2g/a}` and front :math:`Z = x_{front}/a`
 measured from the back wall.  The simulated front is the largest particle
 ``x`` plus ``dx/2`` (the particle's half spacing; this gives Z = 1 at T = 0).
 """
-import json
 import math
 from importlib import resources
 from pathlib import Path

@@ -7,7 +7,6 @@ of a simulated second: seconds of solver time, most of the ~40 s is numba compil
 import json
 import shutil
 
-import numpy as np
 import pytest
 import xarray as xr
 import yaml

@@ -4,7 +4,6 @@ A 0.1 x 0.1 m tank of depth H = 0.2 m at dx = 0.02 m (mirror walls make the
 horizontal size irrelevant for still water).  The full-size run with figures
 is ``validation/hydrostatic_tank/run.py`` (numbers in docs/validation.md).
 """
-import math
 
 import pytest
 

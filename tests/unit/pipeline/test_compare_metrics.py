@@ -7,7 +7,7 @@ import pytest
 
 from shipwave.cli import main
 from shipwave.compare.metrics import common_grid, series_metrics
-from shipwave.compare.reference import ReferenceError, load_mapping, read_table
+from shipwave.compare.reference import load_mapping, read_table
 
 from pathlib import Path
 

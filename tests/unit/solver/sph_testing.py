@@ -2,7 +2,7 @@
 import numpy as np
 
 from solver.kernels import get_kernel
-from solver.particles import FluidParticles, lattice_block
+from solver.particles import FluidParticles
 from solver.rhs import RightHandSide
 from solver.terms import LinearEOS
 from solver.terms._base import Constants

@@ -1,6 +1,5 @@
 """The cell-list/Verlet table finds exactly the brute-force neighbours."""
 import numpy as np
-import pytest
 
 from solver.neighbours import brute_force_pairs, build_table
 
