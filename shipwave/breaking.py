@@ -132,21 +132,19 @@ def crest_height(x, geo):
 def mass_balance(run, t_from=T_BALANCE, t_to=np.inf):
     """Fluid count at the first row and at the last row up to t_to, and the mass fluxes in and out
     [kg/s]: least-squares slopes of the cumulative masses over the rows with t_from < t <= t_to."""
-    import csv
+    from solver.io.diagnostics import read_diagnostics
 
-    with open(Path(run) / "diagnostics.csv") as f:
-        rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))]
-    t = np.array([float(r["time"]) for r in rows])
+    d = read_diagnostics(Path(run) / "diagnostics.csv")
+    t = np.asarray(d["time"], dtype=float)
     sel = (t > t_from) & (t <= t_to + 1e-9)
     if sel.sum() < 2:
         raise ValueError(f"{run}: the run's diagnostics end at t = {t[-1]:g} s, so the mass-balance window "
                          f"{t_from:g} < t <= {t_to:g} s holds {int(sel.sum())} rows (2 needed). Fix: give a "
                          "window inside the run (--window T0 T1) or run it longer")
     last = int(np.nonzero(t <= t_to + 1e-9)[0][-1])
-    m_in = np.array([float(r["mass_in"]) for r in rows])
-    m_out = np.array([float(r["mass_out"]) for r in rows])
-    f_in, f_out = np.polyfit(t[sel], m_in[sel], 1)[0], np.polyfit(t[sel], m_out[sel], 1)[0]
-    return {"n_fluid_start": int(float(rows[0]["n_fluid"])), "n_fluid_end": int(float(rows[last]["n_fluid"])),
+    n_fluid = np.asarray(d["n_fluid"])
+    f_in, f_out = (np.polyfit(t[sel], np.asarray(d[k], dtype=float)[sel], 1)[0] for k in ("mass_in", "mass_out"))
+    return {"n_fluid_start": int(n_fluid[0]), "n_fluid_end": int(n_fluid[last]),
             "time_end": float(t[last]),
             "mass_flux_in_kg_s": float(f_in), "mass_flux_out_kg_s": float(f_out),
             "mass_flux_out_over_in": float(f_out / f_in), "balance_from_s": t_from,
@@ -194,9 +192,9 @@ def analyse(label, run, window=(T_BALANCE, np.inf)):
         hpj, xs = jet_height(x, dx, geo)
         rows.append({"time": t, "H_pj": hpj, "x_section": xs, "crest": crest_height(x, geo),
                      "n_fluid": int(x.shape[0])})
-    k = int(np.argmax([r["H_pj"] for r in rows])) if any(r["H_pj"] > 0 for r in rows) else \
-        int(np.argmax([r["crest"] for r in rows]))
     n_max = max(r["n_fluid"] for r in rows)
+    h_pj = max(r["H_pj"] for r in rows)
+    k = int(np.argmax([r["H_pj" if h_pj > 0 else "crest"] for r in rows]))  # the cut: largest jet, else crest
     ob = rec.get("scene_config", {}).get("open_boundaries") or {}
     # runs made before outflow.mode existed had the hydrostatic buffer
     mode = (ob.get("outflow") or {}).get("mode") or "hydrostatic"
@@ -206,8 +204,8 @@ def analyse(label, run, window=(T_BALANCE, np.inf)):
         "section_flux_kg_s": section_fluxes(snaps, dx, flux_sections(geo), 1000.0, *window), "geometry": geo,
         "label": label, "run": str(run), "status": rec.get("status"), "dx": dx, "scale": rec.get("scene_config", {})
         .get("provenance", {}).get("scale"), "wall_time_s": rec.get("wall_time_s"), "steps": rec.get("steps"),
-        "t_end": rows[-1]["time"], "N_part_max": n_max, "H_pj": max(r["H_pj"] for r in rows),
-        "H_pj_over_H": max(r["H_pj"] for r in rows) / H, "H_pj_over_dx": max(r["H_pj"] for r in rows) / dx,
+        "t_end": rows[-1]["time"], "N_part_max": n_max, "H_pj": h_pj,
+        "H_pj_over_H": h_pj / H, "H_pj_over_dx": h_pj / dx,
         "crest_max_over_H": max(r["crest"] for r in rows) / H, "cut_snapshot": k, "series": rows,
     }, snaps
 

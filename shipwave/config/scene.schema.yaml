@@ -460,6 +460,7 @@ properties:
           and blew up at the SPHERIC Test 2 impact; docs/validation.md).  Default
           symmetric.
         x-fix: "use symmetric or difference"
+        examples: [symmetric]
       body_fill_gap:
         type: number
         minimum: 0
@@ -474,7 +475,6 @@ properties:
           (docs/validation.md).
         x-fix: "give a fraction of dx between 0 and 1"
         examples: [0.5]
-        examples: [symmetric]
   run:
     type: object
     additionalProperties: false

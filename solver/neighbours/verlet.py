@@ -41,6 +41,7 @@ class NeighbourTable:
 
     @staticmethod
     def empty(radius: float) -> "NeighbourTable":
+        """A table of no destinations."""
         return NeighbourTable(np.empty(0, dtype=np.int32), np.zeros(1, dtype=np.int64), radius)
 
     @property
@@ -116,9 +117,9 @@ def build_table(x_dest: np.ndarray, x_src: np.ndarray, radius: float, previous: 
     largest row, e.g. a lattice estimate) the scratch.  Either grows when short.
     """
     n = x_dest.shape[0]
-    start = np.zeros(n + 1, dtype=np.int64)
     if n == 0:
-        return NeighbourTable(np.empty(0, dtype=np.int32), start, radius)
+        return NeighbourTable.empty(radius)
+    start = np.zeros(n + 1, dtype=np.int64)
     grid = CellGrid.covering(x_src, 0.5 * radius, extra=x_dest, spare=2)
     cell_start, order, xs = bin_particles(x_src, grid)
     args = (xs, order, cell_start, grid.origin, 1.0 / grid.cell_size, grid.shape[0], grid.shape[1], radius * radius)

@@ -55,7 +55,7 @@ def make_mirror_sums(kernel_value):
             s = 0.0
             u0 = u1 = u2 = 0.0
             r = 0.0
-            row = nbr[nbr_start[b]:nbr_start[b + 1]]  # a view: k from 0, no wraparound test
+            row = nbr[nbr_start[b]:nbr_start[b + 1]]  # a view, k from 0: measured faster
             for k in range(row.shape[0]):
                 j = row[k]
                 rx = xm0 - x_src[j, 0]

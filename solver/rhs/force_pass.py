@@ -24,7 +24,7 @@ def make_force_pass(grad_factor, pair, body):
             ay = 0.0
             az = 0.0
             n = 0
-            row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view: k from 0, no wraparound test
+            row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view, k from 0: measured faster
             for k in range(row.shape[0]):
                 j = row[k]
                 rx = xi - x[j, 0]

@@ -50,7 +50,7 @@ def make_force_pass_walls(grad_factor, pair_renorm, pair_plain, body, element_su
             dp = qx = qy = qz = 0.0  # plain group
             sx = sy = sz = 0.0  # sum grad W V (for the difference form)
             n = 0
-            row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view: k from 0, no wraparound test
+            row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view, k from 0: measured faster
             for k in range(row.shape[0]):
                 j = row[k]
                 rx = xi - x[j, 0]

@@ -34,7 +34,7 @@ def make_gradient_pass(grad_factor):
             b00 = b01 = b02 = b11 = b12 = b22 = 0.0
             g0 = g1 = g2 = 0.0
             n = 0
-            row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view: k from 0, no wraparound test
+            row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view, k from 0: measured faster
             for k in range(row.shape[0]):
                 j = row[k]
                 rx = xi - x[j, 0]
