@@ -198,6 +198,24 @@ def test_schema_is_valid_2020_12_and_documents_every_key():
             assert "default" in sub, f"optional key {path} has no default"
 
 
+def test_schema_files_have_no_repeated_keys():
+    """A repeated key in a YAML mapping silently keeps the last value (a misplaced entry would move an
+    option's example or default to another key): every mapping of the schemas must be unique."""
+
+    class Strict(yaml.SafeLoader):
+        pass
+
+    def mapping(loader, node):
+        keys = [loader.construct_object(k) for k, _ in node.value]
+        repeated = sorted({k for k in keys if keys.count(k) > 1})
+        assert not repeated, f"line {node.start_mark.line + 1}: repeated keys {repeated}"
+        return loader.construct_mapping(node)
+
+    Strict.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, mapping)
+    for path in (REPO / "shipwave" / "config" / "scene.schema.yaml", REPO / "config" / "config.schema.yaml"):
+        yaml.load(path.read_text(encoding="utf-8"), Loader=Strict)
+
+
 def test_schema_keys_match_dataclasses():
     props = load_schema()["properties"]
     for section, cls in (("numerics", Numerics), ("run", RunSettings)):
