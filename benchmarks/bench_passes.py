@@ -96,9 +96,9 @@ def main(argv=None):
             first = build_table(x, x, reach, width_hint=400)  # sizes the next builds, as the solver's rebuilds
             tb = median_time(lambda: build_table(x, x, reach, previous=first), args.repeats)
             tab = build_table(x, x, reach, previous=first)
-            t2 = median_time(lambda: fp(n, x, v, rho, p, V, grad, tab.index, tab.start, 1 / h, R * R, par,
+            t2 = median_time(lambda: fp(n, x, v, rho, p, V, grad, *tab.arrays(), 1 / h, R * R, par,
                                         drho, acc, npairs), args.repeats)
-            t1 = median_time(lambda: gp(n, x, rho, V, tab.index, tab.start, 1 / h, R * R, g2, lam, fb), args.repeats)
+            t1 = median_time(lambda: gp(n, x, rho, V, *tab.arrays(), 1 / h, R * R, g2, lam, fb), args.repeats)
             P = int(npairs.sum())
             rows.append({"threads": nt, "skin": skin, "n": n, "pairs_per_particle": P / n,
                          "candidates_per_pair": tab.n_entries / P, "build_s": tb, "pass1_s": t1, "pass2_s": t2,

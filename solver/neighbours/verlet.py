@@ -1,18 +1,28 @@
-"""Verlet neighbour table in compressed-row (CSR) form, built from a cell grid.
+"""Verlet neighbour table in compressed-row (CSR) form, built from a cell grid, with 16-bit entries.
 
-Destination particle ``i`` has the sources ``index[start[i]:start[i+1]]`` (int32,
-original numbering) with ``|x_i - x_j| < R + skin`` (self included: its pair
-terms vanish because ``r_ij = 0``).  Rows are exact, so the table holds the
-mean neighbour count per particle, not the largest: 4 bytes x 295 entries on
-the benchmark dam break instead of 4 x 331 for the fixed-width table it
-replaced (the width had to fit the fullest row plus a margin).
+Destination particle ``i`` has the sources ``j`` with ``|x_i - x_j| < R + skin`` (self included:
+its pair terms vanish because ``r_ij = 0``).  Rows are exact, so the table holds the mean neighbour
+count per particle, not the largest.
 
-Build without a count pass: blocks of :data:`BLOCK` destinations are filled in
-parallel into a fixed-width scratch block (one cache-sized buffer, reused),
-then copied packed behind the previous blocks.  The output grows if the
-estimate of the total (the previous build's count, or the first block's mean
-per row) falls short, and a row that overflows the scratch width refills its
-block wider -- so no neighbour is ever dropped.
+Entries are offsets, not source numbers.  The sources are split at ``split_at`` into the rows that
+are cell-sorted with the destinations (the fluid) and the rows after them (mirror ghosts, halo,
+buffers); a row lists its first-part sources first.  Row ``i`` stores ``part[i]`` (how many
+entries are first-part sources) and ``base[i] = (b0, b1)``, the smallest source number of each
+part, so that
+
+    j = index[start[i] + k] + (b0 if k < part[i] else b1).
+
+The sources of one row lie within a few cell layers of each other, so the offsets fit 16 bits while
+about two cell layers of the cross-section hold fewer than 65 536 particles (the 100k dam break of
+the benchmark: offsets below 2^14).  A build that finds a larger offset stores 32-bit offsets
+instead (the same kernels, compiled for the other dtype): no row is ever truncated.  With 295
+entries per row this halves the table, 2 x 295 + 20 bytes per particle instead of 4 x 295 + 8.
+
+Build without a count pass: blocks of :data:`BLOCK` destinations are filled in parallel into a
+fixed-width scratch block of source numbers (one cache-sized buffer, reused), then packed as
+offsets behind the previous blocks.  The output grows if the estimate of the total (the previous
+build's count, or the first block's mean per row) falls short, and a row that overflows the scratch
+width refills its block wider -- so no neighbour is ever dropped.
 
 Cells are half the search radius: the scan covers the 5 x 5 x 5 block of cells
 around the particle (25 contiguous x-rows), i.e. 15.6 (R+s)^3 of volume instead
@@ -29,20 +39,33 @@ from .cell_list import CellGrid, bin_particles
 BLOCK = 2048
 #: spare fraction of the packed index when its size is estimated (grown by this much when short)
 SPARE = 0.02
+#: largest offset a 16-bit entry holds
+OFFSET16_MAX = np.iinfo(np.uint16).max
+
+
+@njit(inline="always")
+def source_index(row, k, part, b0, b1):
+    """Source number of entry ``k`` of a row (``row``: the row's offsets; ``part``, ``b0``, ``b1``: its
+    first-part count and the two bases)."""
+    return np.int64(row[k]) + (b0 if k < part else b1)
 
 
 @dataclass
 class NeighbourTable:
-    """Neighbours ``index[start[i]:start[i + 1]]`` of destination ``i`` (sources in original numbering)."""
+    """Row ``i``: the offsets ``index[start[i]:start[i + 1]]``, the first ``part[i]`` of them from
+    ``base[i, 0]``, the rest from ``base[i, 1]`` (module docstring); :meth:`row` gives source numbers."""
 
-    index: np.ndarray  # (capacity,) int32; entries beyond start[-1] are unused spare
+    index: np.ndarray  # (capacity,) uint16 (or int32 where an offset exceeds 16 bits); spare beyond start[-1]
     start: np.ndarray  # (n_dest + 1,) int64 row offsets
+    base: np.ndarray  # (n_dest, 2) int32 smallest source number of each part of the row
+    part: np.ndarray  # (n_dest,) int32 entries of the row that are first-part sources
     radius: float  # R + skin used for the build
 
     @staticmethod
     def empty(radius: float) -> "NeighbourTable":
         """A table of no destinations."""
-        return NeighbourTable(np.empty(0, dtype=np.int32), np.zeros(1, dtype=np.int64), radius)
+        return NeighbourTable(np.empty(0, dtype=np.uint16), np.zeros(1, dtype=np.int64),
+                              np.zeros((0, 2), dtype=np.int32), np.zeros(0, dtype=np.int32), radius)
 
     @property
     def count(self) -> np.ndarray:
@@ -53,11 +76,19 @@ class NeighbourTable:
     def n_entries(self) -> int:
         return int(self.start[-1])
 
+    def arrays(self):
+        """``(index, start, base, part)``: the arguments a pass loop takes for the table."""
+        return self.index, self.start, self.base, self.part
+
     def row(self, i: int) -> np.ndarray:
-        return self.index[self.start[i]:self.start[i + 1]]
+        """Source numbers of row ``i`` (int64, a new array)."""
+        off = self.index[self.start[i]:self.start[i + 1]].astype(np.int64)
+        off[:self.part[i]] += self.base[i, 0]
+        off[self.part[i]:] += self.base[i, 1]
+        return off
 
     def nbytes(self) -> int:
-        return self.index.nbytes + self.start.nbytes
+        return self.index.nbytes + self.start.nbytes + self.base.nbytes + self.part.nbytes
 
 
 @njit(**JIT_PARALLEL)
@@ -94,12 +125,51 @@ def _fill_block(x_dest, i0, xs, order, start, origin, inv_size, nx, ny, r2max, s
 
 
 @njit(**JIT_PARALLEL)
-def _pack_block(scratch, count, offset, index):
-    """Row ``b`` of ``scratch`` to ``index[offset[b]:offset[b] + count[b]]``."""
+def _row_bases(scratch, count, split_at, base, part, spread):
+    """Bases, first-part counts and largest offset of each row of a block."""
+    for b in prange(count.shape[0]):
+        lo0 = np.int64(2**62)
+        lo1 = np.int64(2**62)
+        hi0 = np.int64(-1)
+        hi1 = np.int64(-1)
+        n0 = 0
+        for k in range(count[b]):
+            j = np.int64(scratch[b, k])
+            if j < split_at:
+                n0 += 1
+                lo0 = min(lo0, j)
+                hi0 = max(hi0, j)
+            else:
+                lo1 = min(lo1, j)
+                hi1 = max(hi1, j)
+        if hi0 < 0:
+            lo0 = 0
+        if hi1 < 0:
+            lo1 = 0
+        base[b, 0] = lo0
+        base[b, 1] = lo1
+        part[b] = n0
+        spread[b] = max(hi0 - lo0, hi1 - lo1)
+
+
+@njit(**JIT_PARALLEL)
+def _pack_block(scratch, count, split_at, base, offset, index):
+    """Row ``b`` of ``scratch`` to ``index[offset[b]:offset[b] + count[b]]`` as offsets from its bases,
+    first-part sources first (each part in scan order)."""
     for b in prange(count.shape[0]):
         o = offset[b]
+        b0 = base[b, 0]
         for k in range(count[b]):
-            index[o + k] = scratch[b, k]
+            j = scratch[b, k]
+            if j < split_at:
+                index[o] = j - b0
+                o += 1
+        b1 = base[b, 1]
+        for k in range(count[b]):
+            j = scratch[b, k]
+            if j >= split_at:
+                index[o] = j - b1
+                o += 1
 
 
 def lattice_row_estimate(radius: float, dx: float) -> int:
@@ -109,44 +179,57 @@ def lattice_row_estimate(radius: float, dx: float) -> int:
 
 
 def build_table(x_dest: np.ndarray, x_src: np.ndarray, radius: float, previous: NeighbourTable = None,
-                width_hint: int = 0) -> NeighbourTable:
+                width_hint: int = 0, split_at: int = None) -> NeighbourTable:
     """Neighbours in ``x_src`` within ``radius`` of each point of ``x_dest``.
 
+    ``split_at`` (default: all of ``x_src``) ends the first part of the sources, the rows sorted by
+    cell with the destinations; the rows after it (ghosts, halo, buffers) are the second part.
     ``previous`` (the last table of the same particles) sizes the packed index and the scratch
-    width; without it the first block's mean row sizes the index and ``width_hint`` (the expected
-    largest row, e.g. a lattice estimate) the scratch.  Either grows when short.
+    width and gives the entry dtype to try first; without it the first block's mean row sizes the
+    index and ``width_hint`` (the expected largest row, e.g. a lattice estimate) the scratch.  Either
+    grows when short; 16-bit offsets become 32-bit ones when one does not fit.
     """
     n = x_dest.shape[0]
     if n == 0:
         return NeighbourTable.empty(radius)
+    if x_src.shape[0] >= 2**31:
+        raise ValueError(f"{x_src.shape[0]} neighbour sources: more than the table's 32-bit bases hold")
+    split_at = x_src.shape[0] if split_at is None else int(split_at)
     start = np.zeros(n + 1, dtype=np.int64)
+    base = np.zeros((n, 2), dtype=np.int32)
+    part = np.zeros(n, dtype=np.int32)
+    spread = np.empty(min(BLOCK, n), dtype=np.int64)
     grid = CellGrid.covering(x_src, 0.5 * radius, extra=x_dest, spare=2)
     cell_start, order, xs = bin_particles(x_src, grid)
     args = (xs, order, cell_start, grid.origin, 1.0 / grid.cell_size, grid.shape[0], grid.shape[1], radius * radius)
+    dtype = previous.index.dtype if previous is not None else np.uint16
     if previous is not None and previous.start.shape[0] > 1:
         width = int(previous.count.max() * 1.05) + 8
         capacity = int(previous.n_entries * (1.0 + SPARE) * n / (previous.start.shape[0] - 1)) + 64
     else:
         width, capacity = max(int(width_hint), 8), 0
     scratch = np.empty((min(BLOCK, n), width), dtype=np.int32)
-    index = np.empty(capacity, dtype=np.int32)
+    index = np.empty(capacity, dtype=dtype)
     total = 0
     for i0 in range(0, n, BLOCK):
-        count = np.empty(min(BLOCK, n - i0), dtype=np.int32)
+        rows = slice(i0, min(n, i0 + BLOCK))
+        count = np.empty(rows.stop - i0, dtype=np.int32)
         while True:
             overflow = _fill_block(x_dest, i0, *args, scratch, count)
             if overflow == 0:
                 break
             width = int(overflow * 1.25) + 8  # a fuller row than any so far: this block again, wider
             scratch = np.empty((min(BLOCK, n), width), dtype=np.int32)
+        _row_bases(scratch, count, split_at, base[rows], part[rows], spread[:count.shape[0]])
+        if index.dtype == np.uint16 and spread[:count.shape[0]].max() > OFFSET16_MAX:
+            index = index.astype(np.int32)  # offsets keep their bases: only the entry width changes
         ends = total + np.cumsum(count, dtype=np.int64)
         if ends[-1] > index.shape[0]:  # estimate short (or first block): grow to the projected total
-            rows_done = i0 + count.shape[0]
-            projected = int(ends[-1] * (1.0 + SPARE) * n / rows_done) + 64
-            grown = np.empty(max(projected, int(ends[-1])), dtype=np.int32)
+            projected = int(ends[-1] * (1.0 + SPARE) * n / rows.stop) + 64
+            grown = np.empty(max(projected, int(ends[-1])), dtype=index.dtype)
             grown[:total] = index[:total]
             index = grown
-        start[i0 + 1:i0 + 1 + count.shape[0]] = ends
-        _pack_block(scratch, count, ends - count, index)
+        start[i0 + 1:rows.stop + 1] = ends
+        _pack_block(scratch, count, split_at, base[rows], ends - count, index)
         total = int(ends[-1])
-    return NeighbourTable(index, start, radius)
+    return NeighbourTable(index, start, base, part, radius)

@@ -37,6 +37,7 @@ from functools import lru_cache
 import numpy as np
 
 from .._jit import njit, prange
+from ..neighbours.verlet import source_index
 
 N_SUMS = 5  #: sums per node: sum W V, sum W V u (3), sum W V (rho + G . r)
 
@@ -46,7 +47,7 @@ def make_mirror_sums(kernel_value):
     """The loop of the mirror-node sums for a kernel's ``value(r2, inv_h)`` (one compiled loop per kernel)."""
 
     @njit(parallel=True, fastmath=True)
-    def mirror_sums(x_m, x_src, v_src, rho_src, V_src, nbr, nbr_start, inv_h, r2max, G, sums):
+    def mirror_sums(x_m, x_src, v_src, rho_src, V_src, nbr, nbr_start, nbr_base, nbr_part, inv_h, r2max, G, sums):
         """Write the :data:`N_SUMS` sums of each node ``x_m[b]`` over its sources into ``sums[b]``."""
         for b in prange(x_m.shape[0]):
             xm0 = x_m[b, 0]
@@ -56,8 +57,11 @@ def make_mirror_sums(kernel_value):
             u0 = u1 = u2 = 0.0
             r = 0.0
             row = nbr[nbr_start[b]:nbr_start[b + 1]]  # a view, k from 0: measured faster
+            part = nbr_part[b]
+            base0 = nbr_base[b, 0]
+            base1 = nbr_base[b, 1]
             for k in range(row.shape[0]):
-                j = row[k]
+                j = source_index(row, k, part, base0, base1)
                 rx = xm0 - x_src[j, 0]
                 ry = xm1 - x_src[j, 1]
                 rz = xm2 - x_src[j, 2]

@@ -173,8 +173,8 @@ class FreeOutflow:
         if xs.shape[0]:
             rs = np.ascontiguousarray(fluid.rho[near])
             table = build_table(x_m, xs, self.radius)
-            self._mirror_sums(x_m, xs, np.ascontiguousarray(fluid.v[near]), rs, fluid.m[near] / rs, table.index,
-                              table.start, self.inv_h, self.radius * self.radius, self.G, sums)
+            self._mirror_sums(x_m, xs, np.ascontiguousarray(fluid.v[near]), rs, fluid.m[near] / rs,
+                              *table.arrays(), self.inv_h, self.radius * self.radius, self.G, sums)
         sums = self._reduce(sums)
         v_new, rho_new = self.v.copy(), self.rho.copy()
         self.kept = finish_extrapolation(sums, self.x0, x_m, self.G, v_new, rho_new, self.orphan)

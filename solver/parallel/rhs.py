@@ -115,8 +115,10 @@ class DistributedRightHandSide(RightHandSide):
         self.v[:nf] = rest[:, 0:3]
         self.rho[:nf] = rest[:, 3]
         self._finish_load()
+        # two parts of the sources for the table's offsets: the owned rows (cell-sorted), then the halo
+        # (in the sending rank's cell order), ghosts and buffer rows
         self.table = build_table(self.x[:self.n_dest1], self.x, reach, previous=self.table,
-                                 width_hint=lattice_row_estimate(reach, self.dx))
+                                 width_hint=lattice_row_estimate(reach, self.dx), split_at=n)
         if self.bodies is not None:
             # particle -> element lists for the owned rows (pass-2 destinations), element -> particle
             # lists over every local row: with the wide halo an element within R of an owned particle
@@ -170,7 +172,7 @@ class DistributedRightHandSide(RightHandSide):
         self.timers["ghosts_and_eos"] += t1 - t0
         if self.needs_gradient:
             if self.n_dest1:
-                self._grad_pass(self.n_dest1, self.x, self.rho, self.V, t.index, t.start, self.inv_h, r2max,
+                self._grad_pass(self.n_dest1, self.x, self.rho, self.V, *t.arrays(), self.inv_h, r2max,
                                 self.grad, self.lam, self.fallback)
             self.fallback_count = int(self.fallback[:n].sum())
             if self.halo_cells == 1:
@@ -186,11 +188,11 @@ class DistributedRightHandSide(RightHandSide):
             self.bodies.update_pressure(self.x, self.p, self.rho, self.V, self.inv_h)
             self.timers["wall_pressure"] += time.perf_counter() - tw
             if n:
-                self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.start,
+                self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, *t.arrays(),
                                  self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs,
                                  *self.bodies.element_arrays(), self.gamma)
         elif n:
-            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.start,
+            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, *t.arrays(),
                              self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs)
         self.pairs_evaluated += int(self.npairs[:n].sum()) * (2 if self.needs_gradient else 1)
         self.timers["pass2"] += time.perf_counter() - t2

@@ -93,8 +93,10 @@ class RightHandSide:
         self._allocate(n, self.n_ghost + self._imposed_rows(n, reach))
         self._load(x_fluid, v, rho, m)
         # sized by the previous table (or first by the lattice estimate); it grows itself when short
+        # the fluid rows are cell-sorted, the ghosts (and buffer rows) after them follow their parents:
+        # two parts, each within a few cell layers of a row's particle (16-bit table offsets)
         self.table = build_table(self.x[:n], self.x, reach, previous=self.table,
-                                 width_hint=lattice_row_estimate(reach, self.dx))
+                                 width_hint=lattice_row_estimate(reach, self.dx), split_at=n)
         if self.bodies is not None:
             self.bodies.rebuild(self.x[:n], self.x)
         self.x_build = x_fluid.copy()
@@ -147,7 +149,7 @@ class RightHandSide:
         t1 = time.perf_counter()
         self.timers["ghosts_and_eos"] += t1 - t0
         if self.needs_gradient:
-            self._grad_pass(n, self.x, self.rho, self.V, t.index, t.start, self.inv_h, r2max,
+            self._grad_pass(n, self.x, self.rho, self.V, *t.arrays(), self.inv_h, r2max,
                             self.grad, self.lam, self.fallback)
             self.fallback_count = int(self.fallback.sum())
             if self.walls is not None and self.n_ghost:
@@ -155,13 +157,13 @@ class RightHandSide:
         t2 = time.perf_counter()
         self.timers["pass1"] += t2 - t1
         if self.bodies is None:
-            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.start,
+            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, *t.arrays(),
                              self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs)
         else:
             tw = time.perf_counter()
             self.bodies.update_pressure(self.x, self.p, self.rho, self.V, self.inv_h)
             self.timers["wall_pressure"] += time.perf_counter() - tw
-            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, t.index, t.start,
+            self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, *t.arrays(),
                              self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs,
                              *self.bodies.element_arrays(), self.gamma)
         # pass 1 visits the same pairs as pass 2: count them for each pass that ran

@@ -6,13 +6,14 @@ density rate and acceleration once per particle: no scatter, no atomics.
 Body forces are added after the loop.
 """
 from .._jit import njit, prange
+from ..neighbours.verlet import source_index
 
 
 def make_force_pass(grad_factor, pair, body):
     """Build the pass-2 loop for a kernel, a fused pair function and a fused body force."""
 
     @njit(parallel=True, fastmath=True)
-    def force_pass(n_dest, x, v, rho, p, V, grad, nbr, nbr_start, inv_h, r2max, par, drho, acc, npairs):
+    def force_pass(n_dest, x, v, rho, p, V, grad, nbr, nbr_start, nbr_base, nbr_part, inv_h, r2max, par, drho, acc, npairs):
         for i in prange(n_dest):
             xi = x[i, 0]
             yi = x[i, 1]
@@ -25,8 +26,11 @@ def make_force_pass(grad_factor, pair, body):
             az = 0.0
             n = 0
             row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view, k from 0: measured faster
+            part = nbr_part[i]
+            base0 = nbr_base[i, 0]
+            base1 = nbr_base[i, 1]
             for k in range(row.shape[0]):
-                j = row[k]
+                j = source_index(row, k, part, base0, base1)
                 rx = xi - x[j, 0]
                 ry = yi - x[j, 1]
                 rz = zi - x[j, 2]

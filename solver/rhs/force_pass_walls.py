@@ -25,6 +25,7 @@ first element enters a particle's support.  Far from bodies (no element
 within reach) :math:`\gamma_i=1` and the pass is the plain pass 2.
 """
 from .._jit import njit, prange
+from ..neighbours.verlet import source_index
 
 from ..boundaries.boundary_integrals import GAMMA_MIN
 
@@ -37,7 +38,7 @@ def make_force_pass_walls(grad_factor, pair_renorm, pair_plain, body, element_su
     """Build the wall-aware pass-2 loop (one write per particle, no atomics)."""
 
     @njit(parallel=True, fastmath=True)
-    def force_pass(n_dest, x, v, rho, p, V, grad, nbr, nbr_start, inv_h, r2max, par, drho, acc, npairs,
+    def force_pass(n_dest, x, v, rho, p, V, grad, nbr, nbr_start, nbr_base, nbr_part, inv_h, r2max, par, drho, acc, npairs,
                    estart, eidx, ec, en, et1, et2, ehalf, earea, ep, gamma):
         for i in prange(n_dest):
             xi = x[i, 0]
@@ -51,8 +52,11 @@ def make_force_pass_walls(grad_factor, pair_renorm, pair_plain, body, element_su
             sx = sy = sz = 0.0  # sum grad W V (for the difference form)
             n = 0
             row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view, k from 0: measured faster
+            part = nbr_part[i]
+            base0 = nbr_base[i, 0]
+            base1 = nbr_base[i, 1]
             for k in range(row.shape[0]):
-                j = row[k]
+                j = source_index(row, k, part, base0, base1)
                 rx = xi - x[j, 0]
                 ry = yi - x[j, 1]
                 rz = zi - x[j, 2]

@@ -13,6 +13,7 @@ locally reduces the delta-term to Molteni-Colagrossi; such particles are
 flagged and counted in the diagnostics.
 """
 from .._jit import njit, prange
+from ..neighbours.verlet import source_index
 from .linalg3 import sym3_inverse, sym3_min_eigenvalue
 
 #: eigenvalue threshold below which B_i counts as ill-conditioned (bulk value ~1, flat surface ~0.5)
@@ -25,7 +26,7 @@ def make_gradient_pass(grad_factor):
     """Build the pass-1 loop for a kernel's gradient factor."""
 
     @njit(parallel=True, fastmath=True)
-    def gradient_pass(n_dest, x, rho, V, nbr, nbr_start, inv_h, r2max, grad, lam, fallback):
+    def gradient_pass(n_dest, x, rho, V, nbr, nbr_start, nbr_base, nbr_part, inv_h, r2max, grad, lam, fallback):
         for i in prange(n_dest):
             xi = x[i, 0]
             yi = x[i, 1]
@@ -35,8 +36,11 @@ def make_gradient_pass(grad_factor):
             g0 = g1 = g2 = 0.0
             n = 0
             row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view, k from 0: measured faster
+            part = nbr_part[i]
+            base0 = nbr_base[i, 0]
+            base1 = nbr_base[i, 1]
             for k in range(row.shape[0]):
-                j = row[k]
+                j = source_index(row, k, part, base0, base1)
                 rx = xi - x[j, 0]
                 ry = yi - x[j, 1]
                 rz = zi - x[j, 2]

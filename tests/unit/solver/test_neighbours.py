@@ -46,7 +46,41 @@ def test_many_blocks_from_a_short_estimate():
     assert t.start[-1] > 4 * sparse.start[-1] and t.start.shape == (x.shape[0] + 1,)
     got = sorted((i, int(j)) for i in range(x.shape[0]) for j in t.row(i))
     assert got == brute_force_pairs(x, x, 0.08)
-    assert t.nbytes() < 1.1 * 4 * t.n_entries + t.start.nbytes + 4 * 64  # packed: at most the spare
+    assert t.index.dtype == np.uint16  # offsets within a few cell layers fit 16 bits
+    rows = t.start.nbytes + t.base.nbytes + t.part.nbytes
+    assert t.nbytes() < 1.1 * 2 * t.n_entries + rows + 2 * 64  # packed: at most the spare
+
+
+def test_two_source_parts_match_brute_force():
+    """Sources split into a cell-sorted first part and a second part in another order (the ghosts):
+    each row lists its first-part sources first, and the offsets from the two bases give back the
+    brute-force source numbers."""
+    rng = np.random.default_rng(8)
+    fluid = rng.uniform(0, 1, size=(1500, 3))
+    ghosts = rng.uniform(-0.2, 1.2, size=(900, 3))
+    src = np.vstack([fluid, ghosts])
+    t = build_table(fluid, src, 0.12, width_hint=8, split_at=fluid.shape[0])
+    got = sorted((i, int(j)) for i in range(fluid.shape[0]) for j in t.row(i))
+    assert got == brute_force_pairs(fluid, src, 0.12)
+    for i in range(fluid.shape[0]):
+        r = t.row(i)
+        assert (r[:t.part[i]] < fluid.shape[0]).all() and (r[t.part[i]:] >= fluid.shape[0]).all()
+
+
+def test_offsets_beyond_16_bits_widen_the_entries():
+    """A row whose sources lie more than 65 535 numbers apart: the table stores 32-bit offsets (and
+    a next build starts from them), still exactly the brute-force neighbours."""
+    n = 70_001
+    src = np.zeros((n, 3))
+    src[:, 0] = np.linspace(0.0, 70.0, n)  # spacing 1 mm along a line
+    src[[5, n - 1]] = src[[n - 1, 5]]  # the far end's number now sits next to the start
+    dest = src[:40]
+    t = build_table(dest, src, 0.0035, width_hint=8)
+    assert t.index.dtype == np.int32
+    got = sorted((i, int(j)) for i in range(dest.shape[0]) for j in t.row(i))
+    assert got == brute_force_pairs(dest, src, 0.0035)
+    again = build_table(dest, src, 0.0035, previous=t)
+    assert again.index.dtype == np.int32 and all((again.row(i) == t.row(i)).all() for i in range(40))
 
 
 def test_empty_destinations():
