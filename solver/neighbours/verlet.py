@@ -28,6 +28,7 @@ Cells are half the search radius: the scan covers the 5 x 5 x 5 block of cells
 around the particle (25 contiguous x-rows), i.e. 15.6 (R+s)^3 of volume instead
 of the 27 (R+s)^3 of radius-sized cells -- 1.7x fewer candidates to reject.
 """
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -93,8 +94,16 @@ class NeighbourTable:
 
 @njit(**JIT_PARALLEL)
 def _fill_block(x_dest, i0, xs, order, start, origin, inv_size, nx, ny, r2max, scratch, count):
-    """Rows ``i0 .. i0 + len(count)`` into ``scratch``; returns the largest row if one overflowed, else 0."""
-    width = scratch.shape[1]
+    """Rows ``i0 .. i0 + len(count)`` into ``scratch`` (source numbers); returns the largest row if one
+    overflowed, else 0.
+
+    Each of the 25 x-rows of cells is scanned only over the cells within reach of the particle:
+    a row whose (y, z) cell bounds are ``e_y``, ``e_z`` away holds sources only within
+    ``sqrt(r2max - e_y^2 - e_z^2)`` in x (928 -> 651 candidates per particle on the benchmark
+    lattice, 272 accepted).  ``scratch`` has one spare column after the row width."""
+    width = scratch.shape[1] - 1
+    size = 1.0 / inv_size
+    slack = 1e-9 * size  # the bound distances are shortened by this: rounding never drops a source
     overflow = 0
     for b in prange(count.shape[0]):
         i = i0 + b
@@ -106,27 +115,45 @@ def _fill_block(x_dest, i0, xs, order, start, origin, inv_size, nx, ny, r2max, s
         iz = int((zi - origin[2]) * inv_size)
         n = 0
         for dz in range(-2, 3):
+            ez = _gap(zi, origin[2] + (iz + dz) * size, size, dz, slack)
             for dy in range(-2, 3):
+                ey = _gap(yi, origin[1] + (iy + dy) * size, size, dy, slack)
+                rest = r2max - ey * ey - ez * ez
+                if rest <= 0.0:
+                    continue
+                w = math.sqrt(rest)
                 row = nx * ((iy + dy) + ny * (iz + dz))
-                k0 = start[row + ix - 2]
-                k1 = start[row + ix + 3]
+                k0 = start[row + max(ix - 2, int((xi - w - origin[0]) * inv_size))]
+                k1 = start[row + min(ix + 2, int((xi + w - origin[0]) * inv_size)) + 1]
                 for k in range(k0, k1):
                     ddx = xi - xs[k, 0]
                     ddy = yi - xs[k, 1]
                     ddz = zi - xs[k, 2]
-                    if ddx * ddx + ddy * ddy + ddz * ddz < r2max:
-                        if n < width:
-                            scratch[b, n] = order[k]
-                        n += 1
+                    # branch-free: every candidate is stored, an accepted one advances n (a rejected one
+                    # is overwritten); measured 1.5-1.7x faster than the test-then-store, whose branch
+                    # mispredicts at the 40 % acceptance; past the width all go to the spare column
+                    scratch[b, min(n, width)] = order[k]
+                    n += 1 if ddx * ddx + ddy * ddy + ddz * ddz < r2max else 0
         count[b] = n
         if n > width:
             overflow = max(overflow, n)
     return overflow
 
 
+@njit(inline="always")
+def _gap(c, lo, size, d, slack):
+    """Distance from coordinate ``c`` to the cell ``[lo, lo + size)`` at offset ``d`` (0: its own cell)."""
+    if d > 0:
+        return max(0.0, lo - c - slack)
+    if d < 0:
+        return max(0.0, c - (lo + size) - slack)
+    return 0.0
+
+
 @njit(**JIT_PARALLEL)
 def _row_bases(scratch, count, split_at, base, part, spread):
-    """Bases, first-part counts and largest offset of each row of a block."""
+    """Bases, first-part counts and largest offset of each row of a block (a separate pass: done
+    inside the fill, on the row still in cache, it made the fill 1.6x slower)."""
     for b in prange(count.shape[0]):
         lo0 = np.int64(2**62)
         lo1 = np.int64(2**62)
@@ -153,12 +180,16 @@ def _row_bases(scratch, count, split_at, base, part, spread):
 
 
 @njit(**JIT_PARALLEL)
-def _pack_block(scratch, count, split_at, base, offset, index):
+def _pack_block(scratch, count, split_at, base, part, offset, index):
     """Row ``b`` of ``scratch`` to ``index[offset[b]:offset[b] + count[b]]`` as offsets from its bases,
     first-part sources first (each part in scan order)."""
     for b in prange(count.shape[0]):
         o = offset[b]
         b0 = base[b, 0]
+        if part[b] == count[b]:  # no second-part source (the bulk): a straight copy
+            for k in range(count[b]):
+                index[o + k] = scratch[b, k] - b0
+            continue
         for k in range(count[b]):
             j = scratch[b, k]
             if j < split_at:
@@ -179,7 +210,7 @@ def lattice_row_estimate(radius: float, dx: float) -> int:
 
 
 def build_table(x_dest: np.ndarray, x_src: np.ndarray, radius: float, previous: NeighbourTable = None,
-                width_hint: int = 0, split_at: int = None) -> NeighbourTable:
+                width_hint: int = 0, split_at: int = None, recycle: bool = False) -> NeighbourTable:
     """Neighbours in ``x_src`` within ``radius`` of each point of ``x_dest``.
 
     ``split_at`` (default: all of ``x_src``) ends the first part of the sources, the rows sorted by
@@ -187,7 +218,9 @@ def build_table(x_dest: np.ndarray, x_src: np.ndarray, radius: float, previous: 
     ``previous`` (the last table of the same particles) sizes the packed index and the scratch
     width and gives the entry dtype to try first; without it the first block's mean row sizes the
     index and ``width_hint`` (the expected largest row, e.g. a lattice estimate) the scratch.  Either
-    grows when short; 16-bit offsets become 32-bit ones when one does not fit.
+    grows when short; 16-bit offsets become 32-bit ones when one does not fit.  ``recycle`` reuses the
+    memory of ``previous``'s entries (``previous`` is then invalid): a fresh 60 MB index costs the
+    build its page faults, 30 % of the build time measured on the 100k benchmark.
     """
     n = x_dest.shape[0]
     if n == 0:
@@ -208,8 +241,12 @@ def build_table(x_dest: np.ndarray, x_src: np.ndarray, radius: float, previous: 
         capacity = int(previous.n_entries * (1.0 + SPARE) * n / (previous.start.shape[0] - 1)) + 64
     else:
         width, capacity = max(int(width_hint), 8), 0
-    scratch = np.empty((min(BLOCK, n), width), dtype=np.int32)
-    index = np.empty(capacity, dtype=dtype)
+    scratch = np.empty((min(BLOCK, n), width + 1), dtype=np.int32)  # + the spare column of _fill_block
+    if recycle and previous is not None and previous.index.dtype == dtype \
+            and capacity <= previous.index.shape[0] <= 1.25 * capacity:
+        index = previous.index
+    else:
+        index = np.empty(capacity, dtype=dtype)
     total = 0
     for i0 in range(0, n, BLOCK):
         rows = slice(i0, min(n, i0 + BLOCK))
@@ -219,7 +256,7 @@ def build_table(x_dest: np.ndarray, x_src: np.ndarray, radius: float, previous: 
             if overflow == 0:
                 break
             width = int(overflow * 1.25) + 8  # a fuller row than any so far: this block again, wider
-            scratch = np.empty((min(BLOCK, n), width), dtype=np.int32)
+            scratch = np.empty((min(BLOCK, n), width + 1), dtype=np.int32)
         _row_bases(scratch, count, split_at, base[rows], part[rows], spread[:count.shape[0]])
         if index.dtype == np.uint16 and spread[:count.shape[0]].max() > OFFSET16_MAX:
             index = index.astype(np.int32)  # offsets keep their bases: only the entry width changes
@@ -230,6 +267,6 @@ def build_table(x_dest: np.ndarray, x_src: np.ndarray, radius: float, previous: 
             grown[:total] = index[:total]
             index = grown
         start[i0 + 1:rows.stop + 1] = ends
-        _pack_block(scratch, count, split_at, base[rows], ends - count, index)
+        _pack_block(scratch, count, split_at, base[rows], part[rows], ends - count, index)
         total = int(ends[-1])
     return NeighbourTable(index, start, base, part, radius)

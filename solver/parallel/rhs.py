@@ -118,7 +118,8 @@ class DistributedRightHandSide(RightHandSide):
         # two parts of the sources for the table's offsets: the owned rows (cell-sorted), then the halo
         # (in the sending rank's cell order), ghosts and buffer rows
         self.table = build_table(self.x[:self.n_dest1], self.x, reach, previous=self.table,
-                                 width_hint=lattice_row_estimate(reach, self.dx), split_at=n)
+                                 width_hint=lattice_row_estimate(reach, self.dx), split_at=n,
+                                 recycle=True)
         if self.bodies is not None:
             # particle -> element lists for the owned rows (pass-2 destinations), element -> particle
             # lists over every local row: with the wide halo an element within R of an owned particle

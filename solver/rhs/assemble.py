@@ -96,7 +96,8 @@ class RightHandSide:
         # the fluid rows are cell-sorted, the ghosts (and buffer rows) after them follow their parents:
         # two parts, each within a few cell layers of a row's particle (16-bit table offsets)
         self.table = build_table(self.x[:n], self.x, reach, previous=self.table,
-                                 width_hint=lattice_row_estimate(reach, self.dx), split_at=n)
+                                 width_hint=lattice_row_estimate(reach, self.dx), split_at=n,
+                                 recycle=True)
         if self.bodies is not None:
             self.bodies.rebuild(self.x[:n], self.x)
         self.x_build = x_fluid.copy()

@@ -107,3 +107,17 @@ def test_cross_table_matches_brute_force():
     d2 = ((dest[:, None, :] - src[None, :, :]) ** 2).sum(axis=2)
     for i in range(dest.shape[0]):
         assert sorted(t.index[t.start[i]:t.start[i + 1]].tolist()) == np.nonzero(d2[i] < r * r)[0].tolist()
+
+
+def test_recycled_entries_give_the_same_table():
+    """``recycle`` rebuilds into the previous table's memory: same neighbours as brute force after the
+    particles moved, and no new index array."""
+    rng = np.random.default_rng(9)
+    x = rng.uniform(0, 1, size=(3000, 3))
+    first = build_table(x, x, 0.1, width_hint=8)
+    moved = x + rng.uniform(-0.01, 0.01, size=x.shape)
+    memory = first.index
+    t = build_table(moved, moved, 0.1, previous=first, recycle=True)
+    assert t.index is memory
+    got = sorted((i, int(j)) for i in range(x.shape[0]) for j in t.row(i))
+    assert got == brute_force_pairs(moved, moved, 0.1)
