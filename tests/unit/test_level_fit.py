@@ -1,0 +1,27 @@
+"""The pressure-fit level of validation/hydrostatic_bodies/level.py: exact for a hydrostatic field, blind
+to the particles near the body."""
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+SPEC = importlib.util.spec_from_file_location(
+    "level", Path(__file__).resolve().parents[2] / "validation" / "hydrostatic_bodies" / "level.py")
+level = importlib.util.module_from_spec(SPEC)
+SPEC.loader.exec_module(level)
+
+
+def test_hydrostatic_field_gives_its_level_and_ignores_the_body_region():
+    rng = np.random.default_rng(0)
+    x = rng.uniform([0.0, 0.0, 0.0], [1.26, 0.19, 0.12], size=(5000, 3))
+    p = 1000 * 9.81 * (0.1234 - x[:, 2])
+    near = np.abs(x[:, 0] - 0.63) <= 0.56
+    p[near] *= 0.5  # the body region, wrong on purpose: must not enter the fit
+    assert level.fitted_level(x, p, 0.63, 0.56, 0.2 * 1000 * 9.81 * 0.12) == pytest.approx(0.1234, abs=1e-12)
+
+
+def test_too_few_far_particles_is_refused():
+    x = np.full((20, 3), 0.63)
+    with pytest.raises(ValueError, match="x_clear"):
+        level.fitted_level(x, np.ones(20), 0.63, 0.56, 0.0)
