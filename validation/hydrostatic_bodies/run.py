@@ -53,7 +53,11 @@ def main(argv=None):
                    "--out", str(run_dir), "--scale", str(args.scale)]
             for s in args.set:
                 cmd += ["--set", s]
-            subprocess.run(cmd, check=True)
+            rc = subprocess.run(cmd).returncode
+            if rc != 0:  # shipwave has printed the cause; the run's record keeps it
+                print(f"run.py: the {case} run failed (exit {rc}); its cause is in {run_dir / 'run.json'}; "
+                      "no metrics written for it", file=sys.stderr)
+                return rc
         m, s = measure(run_dir, level, volumes)
         m["wall_time_s"] = json.loads((run_dir / "run.json").read_text())["wall_time_s"]
         m["targets"] = {"force_ratio_within": TARGET, "p_s_within": TARGET, "particles_inside": 0}
@@ -67,6 +71,7 @@ def main(argv=None):
     (out / "metrics.json").write_text(json.dumps(metrics, indent=2))
     _figure(series, out / "hydrostatic_bodies.png")
     print(f"metrics and figure in {out}")
+    return 0
 
 
 def _figure(series, path):
@@ -91,4 +96,4 @@ def _figure(series, path):
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
