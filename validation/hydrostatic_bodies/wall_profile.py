@@ -1,0 +1,60 @@
+"""Wall pressure against depth on a body, averaged over depth bands, for the last snapshots of a run.
+
+    python validation/hydrostatic_bodies/wall_profile.py RUN_DIR --design-level 0.126 [--bands 4] [--last 4]
+
+For each band of depth below the design level (down to the deepest wet element) it prints the mean of
+p_s / (rho0 g d) over the wet elements in it (p_s recomputed from the stored particles with the run's own
+scene, as shipwave.body_hydrostatics does), one column per snapshot, and the straight-line fit
+p_s / (rho0 g) = a d + b over all wet elements of the last snapshot: a = 1, b = 0 is hydrostatic
+(docs/validation.md, Wigley section).
+"""
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("run_dir", type=Path)
+    ap.add_argument("--design-level", type=float, required=True, help="still-water level of the scene [m]")
+    ap.add_argument("--bands", type=int, default=4)
+    ap.add_argument("--last", type=int, default=4, help="snapshots from the end")
+    args = ap.parse_args(argv)
+    sys.path.insert(0, str(ROOT))
+    from shipwave.body_hydrostatics import _scene, element_pressures
+    from solver.io import read_snapshot
+
+    files = sorted((args.run_dir / "snapshots").glob("particles_*.h5"))[-args.last:]
+    if not files:
+        print(f"wall_profile.py: no snapshots under {args.run_dir / 'snapshots'}: give the run's --out folder",
+              file=sys.stderr)
+        return 2
+    cfg, scene = _scene(args.run_dir)
+    rho_g = cfg.physics.rho0 * cfg.physics.g
+    cols = []
+    for f in files:
+        z, ps, shep = element_pressures(scene, read_snapshot(f))
+        d = args.design_level - z
+        wet = (shep >= 0.1) & (d > 0)
+        cols.append((d[wet], ps[wet] / rho_g))
+    d_max = max(c[0].max() for c in cols)
+    edges = np.linspace(0.0, d_max * (1 + 1e-9), args.bands + 1)
+    print(f"{args.run_dir}: mean p_s / (rho0 g d) per depth band, last {len(files)} snapshots")
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        vals = []
+        for d, p in cols:
+            sel = (d > lo) & (d <= hi)
+            vals.append(f"{np.mean(p[sel] / d[sel]):.3f}" if sel.any() else "  -  ")
+        print(f"  d = {1e3 * lo:5.1f}-{1e3 * hi:5.1f} mm: " + " ".join(vals))
+    d, p = cols[-1]
+    a, b = np.polyfit(d, p, 1)
+    print(f"fit over the last snapshot: p_s/(rho0 g) = {a:.3f} d {1e3 * b:+.2f} mm")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
