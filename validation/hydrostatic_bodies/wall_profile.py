@@ -1,6 +1,6 @@
 """Wall pressure against depth on a body, averaged over depth bands, for the last snapshots of a run.
 
-    python validation/hydrostatic_bodies/wall_profile.py RUN_DIR --design-level 0.126 [--bands 4] [--last 4]
+    python validation/hydrostatic_bodies/wall_profile.py RUN_DIR --design-level 0.126 [--bands 4] [--last 4] [--sides-only]
 
 For each band of depth below the design level (down to the deepest wet element) it prints the mean of
 p_s / (rho0 g d) over the wet elements in it (p_s recomputed from the stored particles with the run's own
@@ -23,6 +23,7 @@ def main(argv=None):
     ap.add_argument("--design-level", type=float, required=True, help="still-water level of the scene [m]")
     ap.add_argument("--bands", type=int, default=4)
     ap.add_argument("--last", type=int, default=4, help="snapshots from the end")
+    ap.add_argument("--sides-only", action="store_true", help="only elements with |n_z| < 0.5 (vertical faces)")
     args = ap.parse_args(argv)
     sys.path.insert(0, str(ROOT))
     from shipwave.body_hydrostatics import _scene, element_pressures
@@ -40,6 +41,8 @@ def main(argv=None):
         z, ps, shep = element_pressures(scene, read_snapshot(f))
         d = args.design_level - z
         wet = (shep >= 0.1) & (d > 0)
+        if args.sides_only:
+            wet &= np.abs(scene.bodies.normal[scene.bodies.body >= 0][:, 2]) < 0.5
         cols.append((d[wet], ps[wet] / rho_g))
     d_max = max(c[0].max() for c in cols)
     edges = np.linspace(0.0, d_max * (1 + 1e-9), args.bands + 1)
