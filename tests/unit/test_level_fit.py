@@ -25,3 +25,16 @@ def test_too_few_far_particles_is_refused():
     x = np.full((20, 3), 0.63)
     with pytest.raises(ValueError, match="x_clear"):
         level.fitted_level(x, np.ones(20), 0.63, 0.56, 0.0)
+
+
+def test_nearest_element_of_the_near_wall_diagnostic():
+    spec = importlib.util.spec_from_file_location(
+        "near_wall_moment",
+        Path(__file__).resolve().parents[2] / "validation" / "hydrostatic_bodies" / "near_wall_moment.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    rng = np.random.default_rng(1)
+    pts, cen = rng.uniform(0, 1, (3000, 3)), rng.uniform(0, 1, (50, 3))
+    dist, which = mod.nearest_element(pts, cen, chunk=700)  # several chunks
+    d2 = ((pts[:, None, :] - cen[None, :, :]) ** 2).sum(axis=2)
+    assert (which == d2.argmin(axis=1)).all() and np.allclose(dist, np.sqrt(d2.min(axis=1)))
