@@ -1,5 +1,5 @@
-"""The pressure-fit level of validation/hydrostatic_bodies/level.py: exact for a hydrostatic field, blind
-to the particles near the body."""
+"""The diagnostics of validation/hydrostatic_bodies/: the pressure-fit level (exact for a hydrostatic field,
+blind to the particles near the body) and the near-wall diagnostic's nearest element."""
 import importlib.util
 from pathlib import Path
 
