@@ -8,7 +8,6 @@ independent of where the top particles sit.  Prints one line per snapshot and th
 (docs/validation.md, Wigley section: a level below the design waterline takes displacement off a
 surface-piercing hull, waterplane area x offset).
 """
-import argparse
 import sys
 from pathlib import Path
 
@@ -27,9 +26,9 @@ def fitted_level(x, p, x_centre, x_clear, p_min):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("run_dir", type=Path)
-    ap.add_argument("--design-level", type=float, required=True, help="still-water level of the scene [m]")
+    from _cli import run_parser  # the sibling module (this folder is on sys.path when run as a script)
+
+    ap = run_parser(__doc__)
     ap.add_argument("--bottom", type=float, default=0.0, help="tank floor [m]")
     ap.add_argument("--x-centre", type=float, default=0.63, help="body centre along x [m]")
     ap.add_argument("--x-clear", type=float, default=0.56, help="particles farther than this in x from the centre [m]")

@@ -15,7 +15,6 @@ farther than 0.5 m in x from the body's centre (the far field), per depth band i
 For a linear pressure the pass's vertical gradient is dp/dz * M_zz / gamma_i; a column next to a wall
 whose M_zz / gamma_i is off 1 therefore settles at dp/dz = rho g gamma_i / M_zz (docs/validation.md).
 """
-import argparse
 import sys
 from pathlib import Path
 
@@ -36,9 +35,9 @@ def nearest_element(points, centroids, chunk=2048):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("run_dir", type=Path)
-    ap.add_argument("--design-level", type=float, required=True, help="still-water level of the scene [m]")
+    from _cli import run_parser  # the sibling module (this folder is on sys.path when run as a script)
+
+    ap = run_parser(__doc__)
     ap.add_argument("--within", type=float, default=1.0, help="near-wall particles: closer than this many dx")
     ap.add_argument("--x-centre", type=float, default=0.63, help="body centre along x [m]")
     ap.add_argument("--sides-only", action="store_true",

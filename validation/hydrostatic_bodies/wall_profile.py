@@ -8,7 +8,6 @@ scene, as shipwave.body_hydrostatics does), one column per snapshot, and the str
 p_s / (rho0 g) = a d + b over all wet elements of the last snapshot: a = 1, b = 0 is hydrostatic
 (docs/validation.md, Wigley section).
 """
-import argparse
 import sys
 from pathlib import Path
 
@@ -18,9 +17,9 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("run_dir", type=Path)
-    ap.add_argument("--design-level", type=float, required=True, help="still-water level of the scene [m]")
+    from _cli import run_parser  # the sibling module (this folder is on sys.path when run as a script)
+
+    ap = run_parser(__doc__)
     ap.add_argument("--bands", type=int, default=4)
     ap.add_argument("--last", type=int, default=4, help="snapshots from the end")
     ap.add_argument("--sides-only", action="store_true", help="only elements with |n_z| < 0.5 (vertical faces)")
