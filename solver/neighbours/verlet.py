@@ -45,6 +45,14 @@ OFFSET16_MAX = np.iinfo(np.uint16).max
 
 
 @njit(inline="always")
+def table_row(nbr, nbr_start, nbr_base, nbr_part, i):
+    """Row ``i`` of a table's :meth:`~NeighbourTable.arrays`: ``(offsets, part, b0, b1)`` for
+    :func:`source_index`.  The offsets are a view indexed from 0 (measured faster than indexing the
+    flat array from ``start[i]``)."""
+    return nbr[nbr_start[i]:nbr_start[i + 1]], nbr_part[i], nbr_base[i, 0], nbr_base[i, 1]
+
+
+@njit(inline="always")
 def source_index(row, k, part, b0, b1):
     """Source number of entry ``k`` of a row (``row``: the row's offsets; ``part``, ``b0``, ``b1``: its
     first-part count and the two bases)."""

@@ -37,7 +37,7 @@ from functools import lru_cache
 import numpy as np
 
 from .._jit import njit, prange
-from ..neighbours.verlet import source_index
+from ..neighbours.verlet import source_index, table_row
 
 N_SUMS = 5  #: sums per node: sum W V, sum W V u (3), sum W V (rho + G . r)
 
@@ -56,10 +56,7 @@ def make_mirror_sums(kernel_value):
             s = 0.0
             u0 = u1 = u2 = 0.0
             r = 0.0
-            row = nbr[nbr_start[b]:nbr_start[b + 1]]  # a view, k from 0: measured faster
-            part = nbr_part[b]
-            base0 = nbr_base[b, 0]
-            base1 = nbr_base[b, 1]
+            row, part, base0, base1 = table_row(nbr, nbr_start, nbr_base, nbr_part, b)
             for k in range(row.shape[0]):
                 j = source_index(row, k, part, base0, base1)
                 rx = xm0 - x_src[j, 0]

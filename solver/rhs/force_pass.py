@@ -6,7 +6,7 @@ density rate and acceleration once per particle: no scatter, no atomics.
 Body forces are added after the loop.
 """
 from .._jit import njit, prange
-from ..neighbours.verlet import source_index
+from ..neighbours.verlet import source_index, table_row
 
 
 def make_force_pass(grad_factor, pair, body):
@@ -25,10 +25,7 @@ def make_force_pass(grad_factor, pair, body):
             ay = 0.0
             az = 0.0
             n = 0
-            row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view, k from 0: measured faster
-            part = nbr_part[i]
-            base0 = nbr_base[i, 0]
-            base1 = nbr_base[i, 1]
+            row, part, base0, base1 = table_row(nbr, nbr_start, nbr_base, nbr_part, i)
             for k in range(row.shape[0]):
                 j = source_index(row, k, part, base0, base1)
                 rx = xi - x[j, 0]

@@ -25,7 +25,7 @@ first element enters a particle's support.  Far from bodies (no element
 within reach) :math:`\gamma_i=1` and the pass is the plain pass 2.
 """
 from .._jit import njit, prange
-from ..neighbours.verlet import source_index
+from ..neighbours.verlet import source_index, table_row
 
 from ..boundaries.boundary_integrals import GAMMA_MIN
 
@@ -51,10 +51,7 @@ def make_force_pass_walls(grad_factor, pair_renorm, pair_plain, body, element_su
             dp = qx = qy = qz = 0.0  # plain group
             sx = sy = sz = 0.0  # sum grad W V (for the difference form)
             n = 0
-            row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view, k from 0: measured faster
-            part = nbr_part[i]
-            base0 = nbr_base[i, 0]
-            base1 = nbr_base[i, 1]
+            row, part, base0, base1 = table_row(nbr, nbr_start, nbr_base, nbr_part, i)
             for k in range(row.shape[0]):
                 j = source_index(row, k, part, base0, base1)
                 rx = xi - x[j, 0]

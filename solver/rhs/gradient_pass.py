@@ -13,7 +13,7 @@ locally reduces the delta-term to Molteni-Colagrossi; such particles are
 flagged and counted in the diagnostics.
 """
 from .._jit import njit, prange
-from ..neighbours.verlet import source_index
+from ..neighbours.verlet import source_index, table_row
 from .linalg3 import sym3_inverse, sym3_min_eigenvalue
 
 #: eigenvalue threshold below which B_i counts as ill-conditioned (bulk value ~1, flat surface ~0.5)
@@ -35,10 +35,7 @@ def make_gradient_pass(grad_factor):
             b00 = b01 = b02 = b11 = b12 = b22 = 0.0
             g0 = g1 = g2 = 0.0
             n = 0
-            row = nbr[nbr_start[i]:nbr_start[i + 1]]  # a view, k from 0: measured faster
-            part = nbr_part[i]
-            base0 = nbr_base[i, 0]
-            base1 = nbr_base[i, 1]
+            row, part, base0, base1 = table_row(nbr, nbr_start, nbr_base, nbr_part, i)
             for k in range(row.shape[0]):
                 j = source_index(row, k, part, base0, base1)
                 rx = xi - x[j, 0]
