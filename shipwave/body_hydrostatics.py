@@ -87,16 +87,17 @@ def measure(run_dir, still_level, volumes):
     out["kinetic_energy_peak_J"] = float(ek.max())
     out["wall_corrections_final"] = int(d["wall_corrections"][-1])
     series = {"t_nondim": tnd.tolist(), "kinetic_energy": ek.tolist()}
+    after = tnd >= 5.0  # after the start-up transient
     for name, vol in volumes.items():
-        fz = np.asarray(d[f"force_{name}_z"]) / (rho0 * g * vol)
-        after = tnd >= 5.0  # after the start-up transient
-        out["bodies"][name] = {
-            "reference_force_N": rho0 * g * vol,
-            "force_ratio_final": float(fz[-1]),
-            "force_ratio_mean_after_5": float(fz[after].mean()),
-            "force_ratio_max_dev_after_5": float(np.abs(fz[after] - 1).max()),
-        }
-        series[f"force_ratio_{name}"] = fz.tolist()
+        body = out["bodies"][name] = {"reference_force_N": rho0 * g * vol}
+        # the pressure integral (force_) and, in runs since it exists, the reaction force (reaction_)
+        for q in ("force", "reaction"):
+            if f"{q}_{name}_z" not in d:
+                continue
+            fz = np.asarray(d[f"{q}_{name}_z"]) / (rho0 * g * vol)
+            body.update({f"{q}_ratio_final": float(fz[-1]), f"{q}_ratio_mean_after_5": float(fz[after].mean()),
+                         f"{q}_ratio_max_dev_after_5": float(np.abs(fz[after] - 1).max())})
+            series[f"{q}_ratio_{name}"] = fz.tolist()
     snaps = []
     for path in sorted(glob.glob(str(run_dir / "snapshots" / "particles_*.h5"))):
         s = read_snapshot(path)

@@ -20,22 +20,27 @@ UNITS = {
 }
 
 
+#: per body: the pressure integral -sum p_s S n [N], its moment [N m], and the reaction force [N] (the force
+#: the body's terms put on the fluid, reversed: solver.rhs.body_reaction)
+BODY_QUANTITIES = ("force", "moment", "reaction")
+
+
 def body_columns(names):
-    """Diagnostics columns of the pressure force [N] and moment [N m] on each body."""
-    return [f"{q}_{name}_{a}" for name in names for q in ("force", "moment") for a in "xyz"]
+    """Diagnostics columns of the pressure force [N], its moment [N m] and the reaction force [N] on each body."""
+    return [f"{q}_{name}_{a}" for name in names for q in BODY_QUANTITIES for a in "xyz"]
 
 
 def body_units(names):
-    return {c: ("N" if c.startswith("force") else "N m") for c in body_columns(names)}
+    return {c: ("N m" if c.startswith("moment") else "N") for c in body_columns(names)}
 
 
 def body_values(forces) -> dict:
-    """Columns of :func:`body_columns` from ``{name: (force, moment)}``."""
+    """Columns of :func:`body_columns` from ``{name: (force, moment, reaction)}``."""
     row = {}
-    for name, (f, m) in forces.items():
-        for a, k in enumerate("xyz"):
-            row[f"force_{name}_{k}"] = float(f[a])
-            row[f"moment_{name}_{k}"] = float(m[a])
+    for name, values in forces.items():
+        for q, vec in zip(BODY_QUANTITIES, values):
+            for a, k in enumerate("xyz"):
+                row[f"{q}_{name}_{k}"] = float(vec[a])
     return row
 
 

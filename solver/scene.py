@@ -59,14 +59,17 @@ class Scene:
     def constants(self) -> Constants:
         return Constants(h=self.h, c0=self.eos.c0, rho0=self.eos.rho0)
 
+    def build_bodies(self):
+        """The boundary-integral walls of the scene's bodies (None if it has none)."""
+        if self.bodies is None:
+            return None
+        return BoundaryIntegralWalls(self.bodies, self.kernel, self.h, self.gravity, self.eos.rho0,
+                                     mirror_walls=self.walls, reach=self.kernel.support * self.h + self.skin,
+                                     pressure_form=self.body_pressure_form)
+
     def build_rhs(self) -> RightHandSide:
-        bodies = None
-        if self.bodies is not None:
-            bodies = BoundaryIntegralWalls(self.bodies, self.kernel, self.h, self.gravity, mirror_walls=self.walls,
-                                           reach=self.kernel.support * self.h + self.skin,
-                                           pressure_form=self.body_pressure_form)
         return RightHandSide(self.kernel, self.h, self.pair_terms, self.body_terms, self.eos, self.constants,
-                             walls=self.walls, skin=self.skin, dx=self.dx, bodies=bodies)
+                             walls=self.walls, skin=self.skin, dx=self.dx, bodies=self.build_bodies())
 
     def summary(self) -> dict:
         """Short JSON-able description for run.json."""

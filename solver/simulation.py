@@ -204,11 +204,12 @@ class Simulation:
         return {**diagnostics.UNITS, **diagnostics.body_units(self.rhs.bodies.names)}
 
     def body_forces(self) -> dict:
-        """Pressure force and moment on each body for the current state: ``{name: (F [N], M [N m])}``."""
+        """Pressure force, its moment and the reaction force on each body for the current state:
+        ``{name: (F [N], M [N m], F_reaction [N])}``."""
         if self.rhs.table is None:
             self._maybe_rebuild(max_norm(self.fluid.v))
-        self.rhs.refresh_wall_pressure(self.fluid.x, self.fluid.v, self.fluid.rho, self.fluid.m)
-        return self.rhs.bodies.forces()
+        reaction = self.rhs.body_reactions(self.fluid.x, self.fluid.v, self.fluid.rho, self.fluid.m)
+        return {k: fm + (reaction[b],) for b, (k, fm) in enumerate(self.rhs.bodies.forces().items())}
 
     def _fields(self, fluid=None) -> dict:
         f = self.fluid if fluid is None else fluid

@@ -22,6 +22,13 @@ the wall.  With elements :math:`s` (centroid :math:`\mathbf r_s`, area
 
 The pressure force on a body is :math:`\mathbf F=-\sum_sp_sS_s\mathbf n_s`
 (free slip: nothing else), its moment :math:`\sum_s(\mathbf r_s-\mathbf r_0)\times d\mathbf F_s`.
+The force the fluid's discrete momentum balance puts on a body, the *reaction* to its terms in pass 2,
+is :mod:`solver.rhs.body_reaction`.
+
+Mirror images of elements (a body within reach of a mirror plane) take the wall pressure of the element
+they mirror, offset hydrostatically as a mirror ghost's pressure is (method_notes §4.6): interpolated
+themselves they would miss the particle rows beyond the ghost layer (the ghosts reach R from the
+plane, an image element needs rows up to R beyond itself).
 """
 from functools import lru_cache
 
@@ -95,6 +102,42 @@ def make_wall_pressure(kernel):
     return wall_pressure
 
 
+@lru_cache(maxsize=None)
+def make_element_term(kernel):
+    r"""Inline function: what one element :math:`s` adds to the sums of a particle :math:`i`.
+
+    ``element_term(xi, yi, zi, rx, ry, rz, r2, s, ...)`` with :math:`\mathbf r=\mathbf r_s-\mathbf r_i` inside
+    the support returns ``(c_s, W_is S_s)``: the element's share
+    :math:`c_s=G(r)\,\mathbf r\cdot\mathbf n_sS_s+\Omega_s/4\pi` of :math:`1-\gamma_i` (so that
+    :math:`\sum_sc_s=1-\gamma_i`) and its kernel weight.  For the body reaction force
+    (:mod:`solver.rhs.body_reaction`).  :func:`make_element_sums` writes the same two lines out in its
+    loop instead of calling this: through the call, pass 2 with walls ran 6-20 % slower
+    (``benchmarks/bench_walls.py --threads 1``, 3 paired runs, even with numba's ``inline="always"``).
+    ``tests/unit/solver/test_body_reaction.py`` ties the two: the reaction's gamma must be the pass's
+    for the momentum balance to close."""
+    value = kernel.value
+    g_table, dq = shepard_moment_table(kernel)
+    inv_dq = 1.0 / dq
+    inv4pi = 1.0 / (4.0 * np.pi)
+    from .surface_elements import element_solid_angle
+
+    @njit(**JIT_INLINE)
+    def g_of(q):
+        u = q * inv_dq
+        k = int(u)
+        f = u - k
+        return g_table[k] + f * (g_table[k + 1] - g_table[k])
+
+    @njit(**JIT_INLINE)
+    def element_term(xi, yi, zi, rx, ry, rz, r2, s, ec, en, et1, et2, ehalf, earea, inv_h, inv_h3):
+        S = earea[s]
+        c = g_of(np.sqrt(r2) * inv_h) * inv_h3 * (rx * en[s, 0] + ry * en[s, 1] + rz * en[s, 2]) * S
+        c += element_solid_angle(xi, yi, zi, ec, en, et1, et2, ehalf, s) * inv4pi
+        return c, value(r2, inv_h) * S
+
+    return element_term
+
+
 def make_element_sums(kernel):
     """Inline function: gamma_i, sum_s W S n, sum_s (u_i.n) W S, sum_s p_s W S n for one particle."""
     value = kernel.value
@@ -158,6 +201,8 @@ class BoundaryIntegralWalls:
         Smoothing length [m].
     gravity : sequence of 3 floats [m/s^2]
         For the hydrostatic extrapolation of the wall pressure.
+    rho0 : float
+        Reference density [kg/m^3]: the hydrostatic offset of a mirror image's pressure from its source's.
     mirror_walls : MirrorWalls or None
         Planar walls of the tank: elements within reach get mirror images.
     reach : float
@@ -166,7 +211,7 @@ class BoundaryIntegralWalls:
         (p_j + p_i) form of the seed, or the (p_j - p_i) fallback of method_notes §4.4.
     """
 
-    def __init__(self, elements, kernel, h, gravity, mirror_walls=None, reach=None, pressure_form="symmetric"):
+    def __init__(self, elements, kernel, h, gravity, rho0, mirror_walls=None, reach=None, pressure_form="symmetric"):
         if pressure_form not in ("symmetric", "difference"):
             raise ValueError(f"pressure_form must be 'symmetric' or 'difference', not {pressure_form!r}")
         self.pressure_form = pressure_form
@@ -176,6 +221,12 @@ class BoundaryIntegralWalls:
         self.reach = float(reach) if reach is not None else self.radius
         self.elements = elements.with_mirror_images(mirror_walls, self.reach)
         self.g = np.asarray(gravity, dtype=np.float64)
+        self.rho0 = float(rho0)
+        e = self.elements
+        self._images = np.nonzero(e.source >= 0)[0]
+        # an image's pressure is its source's, shifted hydrostatically like a mirror ghost's
+        # (method_notes §4.6): its own Shepard sum would miss the rows beyond the ghost layer
+        self._image_shift = self.rho0 * ((e.centroid[self._images] - e.centroid[e.source[self._images]]) @ self.g)
         self.p_s = np.zeros(self.elements.n)
         self.shepard = np.zeros(self.elements.n)
         self._wall_pressure = make_wall_pressure(kernel)
@@ -193,10 +244,16 @@ class BoundaryIntegralWalls:
         self.to_particles = build_cross_table(ec, x_rows, self.reach)
 
     def update_pressure(self, x, p, rho, V, inv_h) -> None:
-        """Wall pressure p_s of every element from the current particle rows (fluid and ghosts)."""
+        """Wall pressure p_s of every element from the current particle rows (fluid and ghosts); a mirror
+        image takes its source element's, plus the hydrostatic offset rho0 g.(r_image - r_source)."""
         t = self.to_particles
         self._wall_pressure(self.elements.centroid, t.start, t.index, x, p, rho, V, self.g, inv_h,
                             self.radius * self.radius, self.p_s, self.shepard)
+        if self._images.size:
+            src = self.elements.source[self._images]
+            wet = self.shepard[src] >= DRY_SHEPARD
+            self.p_s[self._images] = np.where(wet, self.p_s[src] + self._image_shift, 0.0)
+            self.shepard[self._images] = self.shepard[src]
 
     def element_arrays(self):
         """Arrays the wall-aware force pass reads, in its argument order."""

@@ -115,7 +115,11 @@ class SurfaceElements:
     ``centroid`` (m,3) [m], ``area`` (m,) [m^2], ``normal`` (m,3) unit vectors
     pointing into the fluid, ``body`` (m,) index into ``body_names`` (or
     :data:`IMAGE` for mirror images), ``closed`` per body (closed bodies are used
-    for the inside test of the initial fill).
+    for the inside test of the initial fill).  ``owner`` (m,) is the body an
+    element stands for (an image's: the body it mirrors) and ``reflect`` (m,3) the
+    signs (+-1) that map a vector at the element back to that body's side of the
+    mirror planes (ones for the body's own elements); ``source`` (m,) the index of
+    the element an image mirrors (-1 for the body's own elements).
     """
 
     centroid: np.ndarray
@@ -125,6 +129,9 @@ class SurfaceElements:
     body_names: list = field(default_factory=list)
     closed: list = field(default_factory=list)
     reference_point: np.ndarray = None  # (n_bodies, 3): moment reference [m]
+    owner: np.ndarray = None
+    reflect: np.ndarray = None
+    source: np.ndarray = None
 
     def __post_init__(self):
         self.centroid = np.ascontiguousarray(self.centroid, dtype=np.float64)
@@ -132,6 +139,15 @@ class SurfaceElements:
         nrm = np.asarray(self.normal, dtype=np.float64)
         self.normal = np.ascontiguousarray(nrm / np.linalg.norm(nrm, axis=1)[:, None])
         self.body = np.ascontiguousarray(self.body, dtype=np.int64)
+        if self.owner is None:
+            if (self.body < 0).any():
+                raise ValueError("mirror-image elements need their owner body (made by with_mirror_images)")
+            self.owner = self.body
+        self.owner = np.ascontiguousarray(self.owner, dtype=np.int64)
+        self.reflect = np.ascontiguousarray(np.ones((self.body.shape[0], 3)) if self.reflect is None
+                                            else self.reflect, dtype=np.float64)
+        self.source = np.ascontiguousarray(np.full(self.body.shape[0], -1) if self.source is None else self.source,
+                                           dtype=np.int64)
         self.t1, self.t2 = tangent_frames(self.normal, self.centroid, self.area)
         self.half = 0.5 * np.sqrt(self.area)
         if self.reference_point is None:
@@ -209,7 +225,9 @@ class SurfaceElements:
                     keep &= ~(on_plane & (sign * nrm[:, a] > 0.99))
                     keep &= sign * (c[:, a] - pos) <= 1e-9 * scale  # behind the plane: the image's part
         c, nrm, area, body = c[keep], nrm[keep], self.area[keep], self.body[keep]
-        out_c, out_n, out_a, out_b = [c], [nrm], [area], [body]
+        owner, reflect = self.owner[keep], self.reflect[keep]
+        out_c, out_n, out_a, out_b, out_o, out_r = [c], [nrm], [area], [body], [owner], [reflect]
+        out_s = [np.full(c.shape[0], -1)]  # the kept elements come first: an image's source is its index there
         # per axis: no mirror, the min plane or the max plane if within reach; all combinations but identity
         options = []
         for a in range(3):
@@ -231,18 +249,23 @@ class SurfaceElements:
                             sel &= np.abs(c[:, a] - p) < reach
                     if not sel.any():
                         continue
-                    ci, ni = c[sel].copy(), nrm[sel].copy()
+                    ci, ni, ri = c[sel].copy(), nrm[sel].copy(), reflect[sel].copy()
                     for a, p in enumerate(planes):
                         if p is not None:
                             ci[:, a] = 2.0 * p - ci[:, a]
                             ni[:, a] = -ni[:, a]
+                            ri[:, a] = -ri[:, a]
                     out_c.append(ci)
                     out_n.append(ni)
                     out_a.append(area[sel])
                     out_b.append(np.full(int(sel.sum()), IMAGE))
+                    out_o.append(owner[sel])
+                    out_r.append(ri)
+                    out_s.append(np.nonzero(sel)[0])
         return SurfaceElements(np.concatenate(out_c), np.concatenate(out_a), np.concatenate(out_n),
                                np.concatenate(out_b), list(self.body_names), list(self.closed),
-                               self.reference_point.copy())
+                               self.reference_point.copy(), np.concatenate(out_o), np.concatenate(out_r),
+                               np.concatenate(out_s))
 
     def winding_number(self, points: np.ndarray) -> np.ndarray:
         """Generalised winding number of each point w.r.t. the closed bodies (1 inside, 0 outside)."""

@@ -3,7 +3,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..boundaries import BoundaryIntegralWalls
 from ..scene import Scene
 from .channel import OpenBoundaries, OpenChannel
 from .rhs import OpenRightHandSide
@@ -28,13 +27,8 @@ class OpenChannelScene(Scene):
 
     def build_rhs(self, open_state=None) -> OpenRightHandSide:
         open_state = self.open_state() if open_state is None else open_state
-        bodies = None
-        if self.bodies is not None:
-            bodies = BoundaryIntegralWalls(self.bodies, self.kernel, self.h, self.gravity, mirror_walls=self.walls,
-                                           reach=self.kernel.support * self.h + self.skin,
-                                           pressure_form=self.body_pressure_form)
         return OpenRightHandSide(self.kernel, self.h, self.pair_terms, self.body_terms, self.eos, self.constants,
-                                 open_state, walls=self.walls, skin=self.skin, dx=self.dx, bodies=bodies)
+                                 open_state, walls=self.walls, skin=self.skin, dx=self.dx, bodies=self.build_bodies())
 
     def summary(self) -> dict:
         out = super().summary()

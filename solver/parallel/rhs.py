@@ -128,6 +128,10 @@ class DistributedRightHandSide(RightHandSide):
         self.x_build = x_owned.copy()
         self.timers["neighbours"] += time.perf_counter() - t0
 
+    @property
+    def _n_integrated(self) -> int:
+        return self.n_own
+
     def _check_reach(self, lo, hi, w):
         """The halo must come from the two adjacent slabs only: the slab beyond a neighbour must lie
         farther than the halo width (plus the skin the particles may still move) from our particles."""

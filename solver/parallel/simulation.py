@@ -233,11 +233,12 @@ class DistributedSimulation(Simulation):
         return row
 
     def body_forces(self) -> dict:
-        """Pressure force and moment on each body (collective): each element is counted by the rank
-        whose slab holds its centroid -- that rank has all the fluid within R of it -- then summed."""
+        """Pressure force, its moment and the reaction force on each body (collective): each element's
+        pressure force is counted by the rank whose slab holds its centroid -- that rank has all the
+        fluid within R of it -- and each particle's reaction by the rank that owns it; then summed."""
         if self.rhs.table is None:
             self._maybe_rebuild(allreduce_max(self.comm, max_norm(self.fluid.v)))
-        self.rhs.refresh_wall_pressure(self.fluid.x, self.fluid.v, self.fluid.rho, self.fluid.m)
+        reaction = self.rhs.body_reactions(self.fluid.x, self.fluid.v, self.fluid.rho, self.fluid.m)
         b = self.rhs.bodies
         mine = self.decomposition.owner_of(b.elements.centroid[:, 0]) == self.rank
         saved = b.p_s.copy()
@@ -245,8 +246,9 @@ class DistributedSimulation(Simulation):
         local = b.forces()
         b.p_s[:] = saved
         names = list(local)
-        flat = allreduce_sum(self.comm, np.concatenate([np.concatenate(local[k]) for k in names]))
-        return {k: (flat[6 * i:6 * i + 3], flat[6 * i + 3:6 * i + 6]) for i, k in enumerate(names)}
+        flat = allreduce_sum(self.comm, np.concatenate([np.concatenate(local[k] + (reaction[i],))
+                                                        for i, k in enumerate(names)]))
+        return {k: tuple(flat[9 * i + 3 * q:9 * i + 3 * q + 3] for q in range(3)) for i, k in enumerate(names)}
 
     def gather(self, fluid=None):
         """All particles on rank 0, ordered by id (None on the other ranks)."""

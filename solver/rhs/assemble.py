@@ -5,7 +5,8 @@ from functools import lru_cache
 import numpy as np
 
 from ..neighbours import build_table, lattice_row_estimate
-from ..boundaries.boundary_integrals import make_element_sums
+from ..boundaries.boundary_integrals import make_element_sums, make_element_term
+from .body_reaction import make_body_reaction
 from .force_pass import fuse_bodies, fuse_pairs, make_force_pass
 from .force_pass_walls import make_force_pass_walls
 from .gradient_pass import make_gradient_pass
@@ -16,7 +17,8 @@ def _compiled(kernel, pair_key, body_key, walls_form=None):
     """Compile (once per process) the passes for a kernel and a tuple of (term class, offset).
 
     ``walls_form`` is None (no boundary-integral walls: the plain pass 2) or the
-    pressure form of the wall-aware pass ("symmetric" or "difference")."""
+    pressure form of the wall-aware pass ("symmetric" or "difference"); then the bodies' reaction loop
+    (:mod:`solver.rhs.body_reaction`) comes third."""
     bodies = fuse_bodies([cls.make_body(off) for cls, off in body_key])
     grad_pass = make_gradient_pass(kernel.grad_factor)
     if walls_form is None:
@@ -25,8 +27,9 @@ def _compiled(kernel, pair_key, body_key, walls_form=None):
     renorm = fuse_pairs([cls.make_pair(off) for cls, off in pair_key if cls.shepard_renormalised])
     plain = fuse_pairs([cls.make_pair(off) for cls, off in pair_key if not cls.shepard_renormalised])
     sums = make_element_sums(kernel)
-    return grad_pass, make_force_pass_walls(kernel.grad_factor, renorm, plain, bodies, sums,
-                                            walls_form == "difference")
+    difference = walls_form == "difference"
+    return (grad_pass, make_force_pass_walls(kernel.grad_factor, renorm, plain, bodies, sums, difference),
+            make_body_reaction(kernel.grad_factor, renorm, make_element_term(kernel), difference))
 
 
 class RightHandSide:
@@ -71,7 +74,12 @@ class RightHandSide:
         self.params = np.array(params + [0.0], dtype=np.float64)
         self.bodies = bodies
         walls_form = None if bodies is None else bodies.pressure_form
-        self._grad_pass, self._force_pass = _compiled(kernel, tuple(pair_key), tuple(body_key), walls_form)
+        passes = _compiled(kernel, tuple(pair_key), tuple(body_key), walls_form)
+        self._grad_pass, self._force_pass = passes[:2]
+        self._body_reaction = passes[2] if bodies is not None else None
+        # the reaction loop reuses the density gradients of the last evaluation: fine as long as no
+        # renormalised pair term (continuity, pressure) reads them
+        self._renorm_reads_gradient = any(t.needs_gradient and t.shepard_renormalised for t in pair_terms)
         self.n_fluid = 0
         self.n_ghost = 0
         self.x = None  # particle arrays (fluid rows first, then ghosts), allocated by the first rebuild
@@ -175,6 +183,29 @@ class RightHandSide:
         """Wall pressures of the bodies' elements for the state ``(x, v, rho)`` (for forces at output times)."""
         self._load(x, v, rho, m)
         self.bodies.update_pressure(self.x, self.p, self.rho, self.V, self.inv_h)
+
+    def body_reactions(self, x, v, rho, m) -> np.ndarray:
+        """Force [N] on each body (n_bodies, 3) for the state ``(x, v, rho)``: the reaction to what its
+        terms add to the accelerations of the fluid rows this right-hand side integrates
+        (:mod:`solver.rhs.body_reaction`).  Refreshes the wall pressures."""
+        if self._renorm_reads_gradient:
+            raise NotImplementedError("body reaction: a Shepard-renormalised pair term reads the density "
+                                      "gradient, which the reaction loop does not recompute")
+        self.refresh_wall_pressure(x, v, rho, m)
+        n = self._n_integrated
+        b = self.bodies
+        e = b.elements
+        out = np.empty((n, len(b.names), 3))
+        if n:
+            self._body_reaction(n, self.x, self.v, self.rho, self.p, self.V, self.grad, *self.table.arrays(),
+                                self.inv_h, self.radius * self.radius, self.params, *b.element_arrays(),
+                                e.owner, e.reflect, out)
+        return out.sum(axis=0)
+
+    @property
+    def _n_integrated(self) -> int:
+        """Fluid rows whose rates pass 2 writes (all of them here; the owned ones across ranks)."""
+        return self.n_fluid
 
     def memory_bytes(self) -> int:
         """Bytes held by the particle arrays (with the positions at the last build and the wall Shepard

@@ -24,9 +24,10 @@ def test_run_with_a_body_writes_forces_and_probes(tmp_path, helpers):
     assert res.code == 0, res.stderr
     d = read_diagnostics(out / "diagnostics.csv")
     assert list(d)[:len(COLUMNS)] == COLUMNS
-    assert [c for c in d if c.startswith(("force_box", "moment_box"))] == [
-        f"{q}_box_{a}" for q in ("force", "moment") for a in "xyz"]
+    assert [c for c in d if c.startswith(("force_box", "moment_box", "reaction_box"))] == [
+        f"{q}_box_{a}" for q in ("force", "moment", "reaction") for a in "xyz"]
     assert np.all(d["force_box_x"] == 0.0)  # dry box: every element has p_s = 0
+    assert np.all(d["reaction_box_x"] == 0.0)  # and no particle within its reach
     p = read_diagnostics(out / "probes.csv")
     assert list(p)[:3] == ["time_s", "H1_height_m", "H2_height_m"]
     # sampled at the first step end at or after each interval (and at the end): gaps of 0.02 s + < one step

@@ -3,7 +3,8 @@
 One ``mpiexec -n 3`` launch runs the scene on 3, then 2, then 1 rank(s) (sub-communicators, so the
 numba passes compile once per process), then the serial ``Simulation`` on rank 0.  After migration
 across the unbalanced starting cuts and a rebalance, every rank count must give the serial state
-per particle id (positions to 1e-10 relative) and the serial pressure force on the block: each
+per particle id (positions to 1e-10 relative), the serial reaction force and the serial pressure force
+on the block: each
 element's wall pressure needs the fluid within R of it, which the wide halo (2(R + skin)) holds, and
 each element's force is counted once, by the rank whose slab holds its centroid.
 """
@@ -38,6 +39,9 @@ def test_wall_elements_same_state_and_force_as_serial(runs, ranks):
     # push of the few-cm-deep front on the block's 0.04 x 0.05 m face
     assert np.linalg.norm(fs) > 0.1, "the flow has not reached the block: the test would not test the elements"
     assert np.abs(f - fs).max() < 1e-9 * np.linalg.norm(fs), (f, fs)
+    # the reaction force: each rank sums the particles it owns
+    r, rs = run["force_box"][6:9], serial["force_box"][6:9]
+    assert np.linalg.norm(rs) > 0.1 and np.abs(r - rs).max() < 1e-9 * np.linalg.norm(rs), (r, rs)
     if ranks > 1:
         assert int(run["migrated_before_rebalance"]) > 0 and int(run["rebalances"]) >= 1
         assert not np.array_equal(run["cuts_before"], run["cuts_after"])

@@ -12,7 +12,11 @@ where F_ghosts is the plain (not 1/gamma-renormalised) pressure force of the tan
 F_from_bodies everything the bodies add: the element terms and the 1/gamma_i renormalisation of the
 particles near them (of their fluid and of their ghost neighbours). Minus F_from_bodies is the force the
 fluid puts on the bodies in the discrete system; the diagnostics' F = -sum_s p_s S_s n_s is the
-pressure integral of the interpolated wall pressure. The two agree in the continuum. Their time means
+pressure integral of the interpolated wall pressure. The two agree in the continuum. The solver's
+reaction force (solver/rhs/body_reaction.py, the diagnostics' reaction_ columns) is the per-body form of
+the first, evaluated from the element terms instead of from sum m a: the two differ only where the
+bodies have mirror images across a plane normal to a force component (the reaction reflects the images'
+part back onto the body; an image across the centre plane y = 0 leaves F_z alone). Their time means
 over the snapshots with t sqrt(g/depth) > --t-min are printed against --reference [N]
 (e.g. rho0 g V/2 for the half-domain Wigley: 25.54 N). Viscous ghost forces are left out (the fluid is
 at rest in these runs) and so are the no-penetration safeguard's corrections, which act after the
@@ -69,15 +73,17 @@ def main(argv=None):
         acc = np.zeros((x.shape[0], 3))
         rhs(x, v, rho, m, np.zeros(x.shape[0]), acc)
         exchanged = force_on_bodies(rhs, m, acc, (0.0, 0.0, -g))[2]
-        rhs.refresh_wall_pressure(x, v, rho, m)
+        reaction = rhs.body_reactions(x, v, rho, m)[:, 2].sum()  # also refreshes the wall pressures
         integral = sum(fm[0][2] for fm in rhs.bodies.forces().values())
-        rows.append((t, exchanged / args.reference, integral / args.reference))
-        print(f"t = {t:.3f} s: exchanged F_z / reference {rows[-1][1]:.4f}, pressure integral {rows[-1][2]:.4f}")
+        rows.append((t, exchanged / args.reference, integral / args.reference, reaction / args.reference))
+        print(f"t = {t:.3f} s: exchanged F_z / reference {rows[-1][1]:.4f}, pressure integral {rows[-1][2]:.4f}, "
+              f"the solver's reaction force {rows[-1][3]:.4f}")
     if not rows:
         print(f"momentum_exchange.py: no snapshot after t sqrt(g/depth) = {args.t_min}", file=sys.stderr)
         return 2
     a = np.array(rows)
-    print(f"mean over {len(a)} snapshots: exchanged {a[:, 1].mean():.4f}, pressure integral {a[:, 2].mean():.4f}")
+    print(f"mean over {len(a)} snapshots: exchanged {a[:, 1].mean():.4f}, pressure integral {a[:, 2].mean():.4f}, "
+          f"reaction force {a[:, 3].mean():.4f}")
     return 0
 
 

@@ -64,7 +64,8 @@ def main(argv=None):
         metrics[case], series[case] = m, s
         body = next(iter(m["bodies"].values()))
         print(f"{case}: dx = {m['dx_m']} m, N = {m['n_particles']}, t sqrt(g/H) = {m['t_nondim_end']:.1f}: "
-              f"F_z/(rho g V) final {body['force_ratio_final']:.4f}, mean after 5 {body['force_ratio_mean_after_5']:.4f}; "
+              f"F_z/(rho g V) final {body['force_ratio_final']:.4f}, mean after 5 {body['force_ratio_mean_after_5']:.4f} "
+              f"(reaction force: final {body.get('reaction_ratio_final', float('nan')):.4f}, mean {body.get('reaction_ratio_mean_after_5', float('nan')):.4f}); "
               f"p_s error mean/p95 at the end {m['p_s_rel_error_mean_final']:.4f}/{m['p_s_rel_error_p95_final']:.4f}; "
               f"inside max {m['particles_inside_max']}; E_k plateau {m['kinetic_energy_plateau_rel']:.2e} of M g H/2; "
               f"wall {m['wall_time_s']:.0f} s")
@@ -84,7 +85,9 @@ def _figure(series, path):
     for case, s in series.items():
         for k, v in s.items():
             if k.startswith("force_ratio_"):
-                ax[0].plot(s["t_nondim"], v, label=f"{case}: {k[12:]}")
+                ax[0].plot(s["t_nondim"], v, label=f"{case}: {k[12:]}, pressure integral")
+            elif k.startswith("reaction_ratio_"):
+                ax[0].plot(s["t_nondim"], v, "--", label=f"{case}: {k[15:]}, reaction")
         ax[1].semilogy(s["t_nondim"], [max(e, 1e-12) for e in s["kinetic_energy"]], label=case)
     ax[0].axhspan(1 - TARGET, 1 + TARGET, color="0.9", label="target +-2 %")
     ax[0].set(xlabel=r"$t\sqrt{g/H}$", ylabel=r"$F_z/(\rho_0 g V)$", ylim=(0.8, 1.2))
