@@ -268,21 +268,49 @@ class SurfaceElements:
                                np.concatenate(out_s))
 
     def winding_number(self, points: np.ndarray) -> np.ndarray:
-        """Generalised winding number of each point w.r.t. the closed bodies (1 inside, 0 outside)."""
-        sel = np.nonzero([self.closed[b] if b >= 0 else False for b in self.body])[0]
-        if sel.size == 0:
-            return np.zeros(points.shape[0])
+        """Generalised winding number of each point w.r.t. the closed bodies (1 inside, 0 outside).
+
+        A point outside a body's bounding box (the box of its elements' footprints) is outside that
+        body: the body adds exactly 0 there, which for a closed surface is the exact value, and the
+        O(points x elements) sum runs only over the points in the box (a hull's box holds a few per
+        cent of a ship case's fluid)."""
+        points = np.ascontiguousarray(points, dtype=np.float64)
         out = np.zeros(points.shape[0])
-        _winding(np.ascontiguousarray(points, dtype=np.float64), self.centroid[sel], self.normal[sel],
-                 self.t1[sel], self.t2[sel], self.half[sel], self.area[sel], out)
+        for b, closed in enumerate(self.closed):
+            sel = np.nonzero(self.body == b)[0] if closed else np.empty(0, dtype=np.int64)
+            if sel.size == 0:
+                continue
+            inb = self._in_box(points, sel, 0.0)
+            if inb.size == 0:
+                continue
+            w = np.zeros(inb.size)
+            _winding(points[inb], self.centroid[sel], self.normal[sel], self.t1[sel], self.t2[sel],
+                     self.half[sel], self.area[sel], w)
+            out[inb] += w
         return out
 
     def distance_below(self, points: np.ndarray, d_max: float) -> np.ndarray:
-        """Mask of points closer than ``d_max`` to some element (its square footprint or its centroid)."""
+        """Mask of points closer than ``d_max`` to some element (its square footprint or its centroid).
+
+        Only the points within ``d_max`` of the elements' bounding box can be; the others are not
+        visited."""
+        points = np.ascontiguousarray(points, dtype=np.float64)
         out = np.zeros(points.shape[0], dtype=np.bool_)
-        _near(np.ascontiguousarray(points, dtype=np.float64), self.centroid, self.normal, self.t1, self.t2,
-              self.half, d_max, out)
+        if self.n == 0:
+            return out
+        inb = self._in_box(points, np.arange(self.n), d_max)
+        near = np.zeros(inb.size, dtype=np.bool_)
+        _near(points[inb], self.centroid, self.normal, self.t1, self.t2, self.half, d_max, near)
+        out[inb] = near
         return out
+
+    def _in_box(self, points, sel, margin):
+        """Indices of the points inside the bounding box of the footprints of elements ``sel``, widened
+        by ``margin`` [m] (a square footprint reaches sqrt(2) half-sides from its centroid)."""
+        c = self.centroid[sel]
+        reach = np.sqrt(2.0) * self.half[sel].max() * (1.0 + 1e-9) + margin
+        lo, hi = c.min(axis=0) - reach, c.max(axis=0) + reach
+        return np.nonzero(np.all((points >= lo) & (points <= hi), axis=1))[0]
 
 
 @njit(**JIT_PARALLEL)

@@ -127,6 +127,35 @@ def test_winding_number_and_mirror_images():
     assert g == pytest.approx(planar_gamma(GAUSS, 0.5)[0], abs=2e-3)
 
 
+def test_inside_and_near_tests_visit_only_the_bounding_box_and_agree_with_brute_force():
+    # two closed boxes; points everywhere, many within a few dx of the faces and of the bounding boxes'
+    # sides: the box-filtered tests must classify every point as the plain loops over all points and
+    # all elements do
+    from solver.boundaries import SurfaceElements
+    from solver.boundaries.surface_elements import _near, _winding
+
+    a, b = box_elements([0.2, 0.2, 0.0], [0.4, 0.4, 0.2], 0.02), box_elements([0.6, 0.1, 0.1], [0.7, 0.3, 0.3], 0.02)
+    parts = [{"name": "a", "centroid": a.centroid, "area": a.area, "normal": a.normal},
+             {"name": "b", "centroid": b.centroid, "area": b.area, "normal": b.normal}]
+    el = SurfaceElements.from_bodies(parts)
+    rng = np.random.default_rng(4)
+    pts = np.concatenate([rng.uniform([-0.1, -0.1, -0.1], [0.9, 0.5, 0.4], (4000, 3)),
+                          a.centroid[rng.integers(0, a.n, 1000)] + rng.normal(0, 0.01, (1000, 3)),
+                          b.centroid[rng.integers(0, b.n, 1000)] + rng.normal(0, 0.01, (1000, 3))])
+    w_all = np.zeros(pts.shape[0])
+    _winding(pts, el.centroid, el.normal, el.t1, el.t2, el.half, el.area, w_all)
+    w = el.winding_number(pts)
+    assert ((w > 0.5) == (w_all > 0.5)).all()
+    assert 500 < (w > 0.5).sum() < 3000  # points inside both boxes are there
+    # what is left out, a body's discrete sum at points outside its box, is small next to the threshold
+    assert np.abs(w - w_all).max() < 0.01
+    for d_max in (0.005, 0.03):
+        near_all = np.zeros(pts.shape[0], dtype=np.bool_)
+        _near(pts, el.centroid, el.normal, el.t1, el.t2, el.half, d_max, near_all)
+        near = el.distance_below(pts, d_max)
+        assert (near == near_all).all() and near.any() and not near.all()
+
+
 def test_a_body_cut_by_a_symmetry_plane_equals_the_whole_body():
     # half domain y >= 0.3 with a mirror plane through the box's centre: the elements behind the plane
     # are dropped and the images of the fluid-side half complete the box; gamma and grad gamma of
