@@ -103,6 +103,22 @@ def make_wall_pressure(kernel):
 
 
 @lru_cache(maxsize=None)
+def _moment_function(kernel):
+    """Inline g(q) = h^3 G(qh), interpolated linearly in :func:`shepard_moment_table`."""
+    g_table, dq = shepard_moment_table(kernel)
+    inv_dq = 1.0 / dq
+
+    @njit(**JIT_INLINE)
+    def g_of(q):
+        u = q * inv_dq
+        k = int(u)
+        f = u - k
+        return g_table[k] + f * (g_table[k + 1] - g_table[k])
+
+    return g_of
+
+
+@lru_cache(maxsize=None)
 def make_element_term(kernel):
     r"""Inline function: what one element :math:`s` adds to the sums of a particle :math:`i`.
 
@@ -116,17 +132,9 @@ def make_element_term(kernel):
     ``tests/unit/solver/test_body_reaction.py`` ties the two: the reaction's gamma must be the pass's
     for the momentum balance to close."""
     value = kernel.value
-    g_table, dq = shepard_moment_table(kernel)
-    inv_dq = 1.0 / dq
+    g_of = _moment_function(kernel)
     inv4pi = 1.0 / (4.0 * np.pi)
     from .surface_elements import element_solid_angle
-
-    @njit(**JIT_INLINE)
-    def g_of(q):
-        u = q * inv_dq
-        k = int(u)
-        f = u - k
-        return g_table[k] + f * (g_table[k + 1] - g_table[k])
 
     @njit(**JIT_INLINE)
     def element_term(xi, yi, zi, rx, ry, rz, r2, s, ec, en, et1, et2, ehalf, earea, inv_h, inv_h3):
@@ -141,17 +149,9 @@ def make_element_term(kernel):
 def make_element_sums(kernel):
     """Inline function: gamma_i, sum_s W S n, sum_s (u_i.n) W S, sum_s p_s W S n for one particle."""
     value = kernel.value
-    g_table, dq = shepard_moment_table(kernel)
-    inv_dq = 1.0 / dq
+    g_of = _moment_function(kernel)
     inv4pi = 1.0 / (4.0 * np.pi)
     from .surface_elements import element_solid_angle
-
-    @njit(**JIT_INLINE)
-    def g_of(q):
-        u = q * inv_dq
-        k = int(u)
-        f = u - k
-        return g_table[k] + f * (g_table[k + 1] - g_table[k])
 
     @njit(**JIT_INLINE)
     def element_sums(xi, yi, zi, vxi, vyi, vzi, e0, e1, eidx, ec, en, et1, et2, ehalf, earea, ep, inv_h, r2max):

@@ -79,30 +79,10 @@ def make_body_reaction(grad_factor, pair_renorm, element_term, difference_form):
                 sx += FV * rx
                 sy += FV * ry
                 sz += FV * rz
+            # per body: sum (p_s + p_i) W S n, sum W S n and sum c_s, each with the images reflected back;
+            # gamma (hence 1/gamma and the blend) is known only after the loop
+            acc_b = np.zeros((out.shape[1], 3, 3))
             one_minus_gamma = 0.0
-            for k in range(e0, e1):
-                s = np.uint64(eidx[k])
-                rx = ec[s, 0] - xi
-                ry = ec[s, 1] - yi
-                rz = ec[s, 2] - zi
-                r2 = rx * rx + ry * ry + rz * rz
-                if r2 < r2max:
-                    c, ws = element_term(xi, yi, zi, rx, ry, rz, r2, s, ec, en, et1, et2, ehalf, earea, inv_h,
-                                         inv_h3)
-                    one_minus_gamma += c
-            gam = 1.0 - one_minus_gamma
-            inv_g = 1.0 / max(gam, GAMMA_MIN)
-            beta = 2.0 * pi * min(1.0, one_minus_gamma * INV_BLEND) if difference_form else 0.0
-            # the part of the fluid sums the bodies cause, (1/gamma - 1) f + beta sum grad W V / gamma,
-            # is shared out per element as c_s / (1 - gamma)
-            if abs(one_minus_gamma) > 1e-12:
-                w = 1.0 / one_minus_gamma
-                tx = ((inv_g - 1.0) * fx + inv_g * beta * sx) * w
-                ty = ((inv_g - 1.0) * fy + inv_g * beta * sy) * w
-                tz = ((inv_g - 1.0) * fz + inv_g * beta * sz) * w
-            else:
-                tx = ty = tz = 0.0
-            Vi = V[i]
             for k in range(e0, e1):
                 s = np.uint64(eidx[k])
                 rx = ec[s, 0] - xi
@@ -112,10 +92,24 @@ def make_body_reaction(grad_factor, pair_renorm, element_term, difference_form):
                 if r2 >= r2max:
                     continue
                 c, ws = element_term(xi, yi, zi, rx, ry, rz, r2, s, ec, en, et1, et2, ehalf, earea, inv_h, inv_h3)
-                e = (ep[s] + pi - beta) * ws * inv_g
+                one_minus_gamma += c
                 b = owner[s]
-                out[i, b, 0] -= Vi * reflect[s, 0] * (e * en[s, 0] + c * tx)
-                out[i, b, 1] -= Vi * reflect[s, 1] * (e * en[s, 1] + c * ty)
-                out[i, b, 2] -= Vi * reflect[s, 2] * (e * en[s, 2] + c * tz)
+                pw = (ep[s] + pi) * ws
+                for a in range(3):
+                    acc_b[b, 0, a] += reflect[s, a] * pw * en[s, a]
+                    acc_b[b, 1, a] += reflect[s, a] * ws * en[s, a]
+                    acc_b[b, 2, a] += reflect[s, a] * c
+            gam = 1.0 - one_minus_gamma
+            inv_g = 1.0 / max(gam, GAMMA_MIN)
+            beta = 2.0 * pi * min(1.0, one_minus_gamma * INV_BLEND) if difference_form else 0.0
+            # the part of the fluid sums the bodies cause, (1/gamma - 1) f + beta sum grad W V / gamma,
+            # is shared out per element as c_s / (1 - gamma)
+            w = 1.0 / one_minus_gamma if abs(one_minus_gamma) > 1e-12 else 0.0
+            t = (((inv_g - 1.0) * fx + inv_g * beta * sx) * w, ((inv_g - 1.0) * fy + inv_g * beta * sy) * w,
+                 ((inv_g - 1.0) * fz + inv_g * beta * sz) * w)
+            Vi = V[i]
+            for b in range(out.shape[1]):
+                for a in range(3):
+                    out[i, b, a] = -Vi * (inv_g * (acc_b[b, 0, a] - beta * acc_b[b, 1, a]) + acc_b[b, 2, a] * t[a])
 
     return reaction
