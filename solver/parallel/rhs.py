@@ -22,7 +22,6 @@ import time
 
 import numpy as np
 
-from ..neighbours import build_table, lattice_row_estimate
 from ..rhs import RightHandSide
 from .adopt import adopted
 from .comm import LEFT, RIGHT, NeighbourExchange, allreduce_max
@@ -115,16 +114,8 @@ class DistributedRightHandSide(RightHandSide):
         self.v[:nf] = rest[:, 0:3]
         self.rho[:nf] = rest[:, 3]
         self._finish_load()
-        # two parts of the sources for the table's offsets: the owned rows (cell-sorted), then the halo
-        # (in the sending rank's cell order), ghosts and buffer rows
-        self.table = build_table(self.x[:self.n_dest1], self.x, reach, previous=self.table,
-                                 width_hint=lattice_row_estimate(reach, self.dx), split_at=n,
-                                 recycle=True)
-        if self.bodies is not None:
-            # particle -> element lists for the owned rows (pass-2 destinations), element -> particle
-            # lists over every local row: with the wide halo an element within R of an owned particle
-            # has all its fluid (within 2R of that particle) here, so its wall pressure is complete
-            self.bodies.rebuild(self.x[:n], self.x)
+        # the owned rows are the pass-2 destinations; pass 1 also visits the inner halo (wide halo)
+        self._build_tables(self.n_dest1, n, reach)
         self.x_build = x_owned.copy()
         self.timers["neighbours"] += time.perf_counter() - t0
 

@@ -100,16 +100,23 @@ class RightHandSide:
         self.n_ghost = self.walls.select(x_fluid, reach) if self.walls is not None else 0
         self._allocate(n, self.n_ghost + self._imposed_rows(n, reach))
         self._load(x_fluid, v, rho, m)
-        # sized by the previous table (or first by the lattice estimate); it grows itself when short
-        # the fluid rows are cell-sorted, the ghosts (and buffer rows) after them follow their parents:
-        # two parts, each within a few cell layers of a row's particle (16-bit table offsets)
-        self.table = build_table(self.x[:n], self.x, reach, previous=self.table,
-                                 width_hint=lattice_row_estimate(reach, self.dx), split_at=n,
-                                 recycle=True)
-        if self.bodies is not None:
-            self.bodies.rebuild(self.x[:n], self.x)
+        self._build_tables(n, n, reach)
         self.x_build = x_fluid.copy()
         self.timers["neighbours"] += time.perf_counter() - t0
+
+    def _build_tables(self, n_dest, n_integrated, reach) -> None:
+        """Neighbour table of the first ``n_dest`` rows over all rows, and the particle/element tables
+        of the first ``n_integrated`` (the pass-2 destinations)."""
+        # sized by the previous table (or first by the lattice estimate); it grows itself when short.
+        # The integrated rows are cell-sorted, the rows after them (halo, ghosts, buffer rows) follow
+        # their parents: two parts, each within a few cell layers of a row's particle (16-bit offsets)
+        self.table = build_table(self.x[:n_dest], self.x, reach, previous=self.table,
+                                 width_hint=lattice_row_estimate(reach, self.dx), split_at=n_integrated,
+                                 recycle=True)
+        if self.bodies is not None:
+            # element -> particle lists over every row: an element's wall pressure needs all the fluid
+            # within R of it (across ranks the wide halo holds it)
+            self.bodies.rebuild(self.x[:n_integrated], self.x)
 
     def _imposed_rows(self, n_rows, reach) -> int:
         """Source rows after the ghosts whose state is imposed, not integrated (none here; open
