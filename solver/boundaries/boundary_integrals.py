@@ -149,9 +149,19 @@ def make_element_term(kernel):
 def make_element_sums(kernel):
     """Inline function: gamma_i, sum_s W S n, sum_s (u_i.n) W S, sum_s p_s W S n for one particle."""
     value = kernel.value
-    g_of = _moment_function(kernel)
+    g_table, dq = shepard_moment_table(kernel)
+    inv_dq = 1.0 / dq
     inv4pi = 1.0 / (4.0 * np.pi)
     from .surface_elements import element_solid_angle
+
+    # g(q) is defined here again rather than taken from _moment_function: with the shared one, pass 2
+    # with walls ran 3-6 % slower (3 paired bench_walls.py runs; 3 more with this copy: no difference)
+    @njit(**JIT_INLINE)
+    def g_of(q):
+        u = q * inv_dq
+        k = int(u)
+        f = u - k
+        return g_table[k] + f * (g_table[k + 1] - g_table[k])
 
     @njit(**JIT_INLINE)
     def element_sums(xi, yi, zi, vxi, vyi, vzi, e0, e1, eidx, ec, en, et1, et2, ehalf, earea, ep, inv_h, r2max):
