@@ -3,10 +3,11 @@
 Usage (from the repository root):
 
     python validation/hydrostatic_bodies/run.py --out results/validation/hydrostatic_bodies [--scale S]
-           [--only box|wigley] [--set numerics.body_pressure_form=symmetric]
+           [--only box|wigley|wigley_deep] [--set numerics.body_pressure_form=symmetric]
 
 Runs ``config/cases/hydrostatic_box.yaml`` (to t sqrt(g/H) = 30) and
-``config/cases/hydrostatic_wigley.yaml`` (to t sqrt(g/H) = 30) with ``shipwave run`` unless their run
+``config/cases/hydrostatic_wigley.yaml`` and ``hydrostatic_wigley_deep.yaml`` (each to t sqrt(g/H) = 30)
+with ``shipwave run`` unless their run
 folders under --out are already complete, then measures (``shipwave.body_hydrostatics``): the vertical
 force on the body against rho0 g V, the wall pressure of every wet element against rho0 g depth at every
 snapshot, particles inside a body at every snapshot, the kinetic-energy plateau.  Writes
@@ -24,6 +25,8 @@ CASES = {
     "box": ("hydrostatic_box.yaml", 0.3, {"box": 0.1**3}),
     # half domain (centre-plane mirror): the half hull displaces V/2
     "wigley": ("hydrostatic_wigley.yaml", 0.126, {"hull": 0.5 * 4.0 / 9.0 * 1.0 * 0.186 * 0.063}),
+    # the same hull in a tank 4 T deep (no floor within reach of the keel), filled with gap 0
+    "wigley_deep": ("hydrostatic_wigley_deep.yaml", 0.252, {"hull": 0.5 * 4.0 / 9.0 * 1.0 * 0.186 * 0.063}),
 }
 TARGET = 0.02  # issue 3: pressure at the elements and vertical force within 2 %
 
