@@ -66,7 +66,7 @@ def main(argv=None):
     t_w, w = _median_time(lambda: el.winding_number(x), args.repeats)
     t_n_all, n_all = _median_time(near_all, args.repeats)
     t_n, n = _median_time(lambda: el.distance_below(x, gap), args.repeats)
-    in_box = sum(el._in_box(x, np.nonzero(el.body == b)[0], 0.0).size for b in range(len(el.body_names)))
+    in_box = sum(el.in_box(x, np.nonzero(el.body == b)[0], 0.0).size for b in range(len(el.body_names)))
     res = {
         "scene": Path(args.scene).name, "scale": args.scale, "dx_m": dx, "n_points": int(x.shape[0]),
         "n_elements": int(el.n), "points_in_body_boxes": int(in_box),

@@ -234,9 +234,14 @@ class BoundaryIntegralWalls:
         self.rho0 = float(rho0)
         e = self.elements
         self._images = np.nonzero(e.source >= 0)[0]
-        # an image's pressure is its source's, shifted hydrostatically like a mirror ghost's
-        # (method_notes §4.6): its own Shepard sum would miss the rows beyond the ghost layer
+        # the bodies' own elements come first (with_mirror_images): only they are interpolated; an image's
+        # pressure is its source's, shifted hydrostatically like a mirror ghost's (method_notes §4.6): its
+        # own Shepard sum would miss the rows beyond the ghost layer
+        self._n_own = int(self._images[0]) if self._images.size else e.n
+        assert self._images.size == e.n - self._n_own, "mirror images must follow the bodies' own elements"
         self._image_shift = self.rho0 * ((e.centroid[self._images] - e.centroid[e.source[self._images]]) @ self.g)
+        #: the body each element's terms act on (an image's: its source's), for the reaction force
+        self.owner = np.where(e.source >= 0, e.body[np.maximum(e.source, 0)], e.body)
         self.p_s = np.zeros(self.elements.n)
         self.shepard = np.zeros(self.elements.n)
         self._wall_pressure = make_wall_pressure(kernel)
@@ -251,14 +256,14 @@ class BoundaryIntegralWalls:
         """Neighbour lists between the fluid particles / all particle rows and the elements."""
         ec = self.elements.centroid
         self.to_elements = build_cross_table(x_fluid, ec, self.reach)
-        self.to_particles = build_cross_table(ec, x_rows, self.reach)
+        self.to_particles = build_cross_table(ec[:self._n_own], x_rows, self.reach)  # images: see __init__
 
     def update_pressure(self, x, p, rho, V, inv_h) -> None:
         """Wall pressure p_s of every element from the current particle rows (fluid and ghosts); a mirror
         image takes its source element's, plus the hydrostatic offset rho0 g.(r_image - r_source)."""
-        t = self.to_particles
-        self._wall_pressure(self.elements.centroid, t.start, t.index, x, p, rho, V, self.g, inv_h,
-                            self.radius * self.radius, self.p_s, self.shepard)
+        t, n = self.to_particles, self._n_own
+        self._wall_pressure(self.elements.centroid[:n], t.start, t.index, x, p, rho, V, self.g, inv_h,
+                            self.radius * self.radius, self.p_s[:n], self.shepard[:n])
         if self._images.size:
             src = self.elements.source[self._images]
             wet = self.shepard[src] >= DRY_SHEPARD

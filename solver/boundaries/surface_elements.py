@@ -115,11 +115,11 @@ class SurfaceElements:
     ``centroid`` (m,3) [m], ``area`` (m,) [m^2], ``normal`` (m,3) unit vectors
     pointing into the fluid, ``body`` (m,) index into ``body_names`` (or
     :data:`IMAGE` for mirror images), ``closed`` per body (closed bodies are used
-    for the inside test of the initial fill).  ``owner`` (m,) is the body an
-    element stands for (an image's: the body it mirrors) and ``reflect`` (m,3) the
-    signs (+-1) that map a vector at the element back to that body's side of the
-    mirror planes (ones for the body's own elements); ``source`` (m,) the index of
-    the element an image mirrors (-1 for the body's own elements).
+    for the inside test of the initial fill).  ``source`` (m,) is the index of the
+    element an image mirrors (-1 for a body's own elements; an image's source is
+    always one of these, and the images follow them in the arrays) and ``reflect``
+    (m,3) the signs (+-1) that map a vector at the element back to its source's
+    side of the mirror planes (ones for a body's own elements).
     """
 
     centroid: np.ndarray
@@ -129,9 +129,8 @@ class SurfaceElements:
     body_names: list = field(default_factory=list)
     closed: list = field(default_factory=list)
     reference_point: np.ndarray = None  # (n_bodies, 3): moment reference [m]
-    owner: np.ndarray = None
-    reflect: np.ndarray = None
     source: np.ndarray = None
+    reflect: np.ndarray = None
 
     def __post_init__(self):
         self.centroid = np.ascontiguousarray(self.centroid, dtype=np.float64)
@@ -139,15 +138,13 @@ class SurfaceElements:
         nrm = np.asarray(self.normal, dtype=np.float64)
         self.normal = np.ascontiguousarray(nrm / np.linalg.norm(nrm, axis=1)[:, None])
         self.body = np.ascontiguousarray(self.body, dtype=np.int64)
-        if self.owner is None:
-            if (self.body < 0).any():
-                raise ValueError("mirror-image elements need their owner body (made by with_mirror_images)")
-            self.owner = self.body
-        self.owner = np.ascontiguousarray(self.owner, dtype=np.int64)
-        self.reflect = np.ascontiguousarray(np.ones((self.body.shape[0], 3)) if self.reflect is None
-                                            else self.reflect, dtype=np.float64)
         self.source = np.ascontiguousarray(np.full(self.body.shape[0], -1) if self.source is None else self.source,
                                            dtype=np.int64)
+        if ((self.body < 0) != (self.source >= 0)).any():
+            raise ValueError("a mirror-image element (body IMAGE) needs its source element, and only an image "
+                             "has one (made by with_mirror_images)")
+        self.reflect = np.ascontiguousarray(np.ones((self.body.shape[0], 3)) if self.reflect is None
+                                            else self.reflect, dtype=np.float64)
         self.t1, self.t2 = tangent_frames(self.normal, self.centroid, self.area)
         self.half = 0.5 * np.sqrt(self.area)
         if self.reference_point is None:
@@ -225,8 +222,8 @@ class SurfaceElements:
                     keep &= ~(on_plane & (sign * nrm[:, a] > 0.99))
                     keep &= sign * (c[:, a] - pos) <= 1e-9 * scale  # behind the plane: the image's part
         c, nrm, area, body = c[keep], nrm[keep], self.area[keep], self.body[keep]
-        owner, reflect = self.owner[keep], self.reflect[keep]
-        out_c, out_n, out_a, out_b, out_o, out_r = [c], [nrm], [area], [body], [owner], [reflect]
+        reflect = self.reflect[keep]
+        out_c, out_n, out_a, out_b, out_r = [c], [nrm], [area], [body], [reflect]
         out_s = [np.full(c.shape[0], -1)]  # the kept elements come first: an image's source is its index there
         # per axis: no mirror, the min plane or the max plane if within reach; all combinations but identity
         options = []
@@ -259,13 +256,11 @@ class SurfaceElements:
                     out_n.append(ni)
                     out_a.append(area[sel])
                     out_b.append(np.full(int(sel.sum()), IMAGE))
-                    out_o.append(owner[sel])
                     out_r.append(ri)
                     out_s.append(np.nonzero(sel)[0])
         return SurfaceElements(np.concatenate(out_c), np.concatenate(out_a), np.concatenate(out_n),
                                np.concatenate(out_b), list(self.body_names), list(self.closed),
-                               self.reference_point.copy(), np.concatenate(out_o), np.concatenate(out_r),
-                               np.concatenate(out_s))
+                               self.reference_point.copy(), np.concatenate(out_s), np.concatenate(out_r))
 
     def winding_number(self, points: np.ndarray) -> np.ndarray:
         """Generalised winding number of each point w.r.t. the closed bodies (1 inside, 0 outside).
@@ -280,7 +275,7 @@ class SurfaceElements:
             sel = np.nonzero(self.body == b)[0] if closed else np.empty(0, dtype=np.int64)
             if sel.size == 0:
                 continue
-            inb = self._in_box(points, sel, 0.0)
+            inb = self.in_box(points, sel, 0.0)
             if inb.size == 0:
                 continue
             w = np.zeros(inb.size)
@@ -298,13 +293,13 @@ class SurfaceElements:
         out = np.zeros(points.shape[0], dtype=np.bool_)
         if self.n == 0:
             return out
-        inb = self._in_box(points, np.arange(self.n), d_max)
+        inb = self.in_box(points, np.arange(self.n), d_max)
         near = np.zeros(inb.size, dtype=np.bool_)
         _near(points[inb], self.centroid, self.normal, self.t1, self.t2, self.half, d_max, near)
         out[inb] = near
         return out
 
-    def _in_box(self, points, sel, margin):
+    def in_box(self, points, sel, margin):
         """Indices of the points inside the bounding box of the footprints of elements ``sel``, widened
         by ``margin`` [m] (a square footprint reaches sqrt(2) half-sides from its centroid)."""
         c = self.centroid[sel]

@@ -201,12 +201,11 @@ class RightHandSide:
         self.refresh_wall_pressure(x, v, rho, m)
         n = self._n_integrated
         b = self.bodies
-        e = b.elements
         out = np.empty((n, len(b.names), 3))
         if n:
             self._body_reaction(n, self.x, self.v, self.rho, self.p, self.V, self.grad, *self.table.arrays(),
                                 self.inv_h, self.radius * self.radius, self.params, *b.element_arrays(),
-                                e.owner, e.reflect, out)
+                                b.owner, b.elements.reflect, out)
         return out.sum(axis=0)
 
     @property

@@ -187,7 +187,7 @@ def test_the_safeguard_mirrors_particles_back_through_real_elements_only():
     h, d_min = 0.02, 0.0045
     c = np.array([[0.0, -0.001, 0.0], [0.5, -0.001, 0.0]])
     n = np.array([[0.0, -1.0, 0.0], [0.0, -1.0, 0.0]])
-    el = SurfaceElements(c, np.full(2, 0.01**2), n, np.array([0, IMAGE]), ["hull"], [True], owner=np.array([0, 0]))
+    el = SurfaceElements(c, np.full(2, 0.01**2), n, np.array([0, IMAGE]), ["hull"], [True], source=np.array([-1, 0]))
     walls = BoundaryIntegralWalls(el, GAUSS, h, (0, 0, -9.81), 1000.0)
     x = np.array([[0.0, 0.002, 0.0], [0.5, 0.002, 0.0]])
     v = np.array([[0.0, 0.1, 0.0], [0.0, 0.1, 0.0]])
