@@ -71,8 +71,7 @@ def _load(scene, scale, t_end, sets):
 
 def run_scene(cfg, out, quiet=False):
     """Run a loaded scene configuration; returns the run record."""
-    from solver import Simulation
-    from solver.parallel import mpi_world_size  # reads the launcher's environment; no mpi4py import
+    from solver.parallel.launch import time_loop
 
     from .config import SceneError
     from .scenes import build_scene
@@ -82,12 +81,7 @@ def run_scene(cfg, out, quiet=False):
     except SceneError as exc:  # problems only the translation can see (bodies, open boundaries)
         print(f"shipwave: {exc}", file=sys.stderr)
         raise SystemExit(2)
-    if mpi_world_size() > 1:  # under mpiexec -n R: slabs along x, one per rank (the factory picks the loop)
-        from solver.parallel.launch import simulation_factory
-
-        Simulation = simulation_factory()  # noqa: N806
-    elif getattr(scene, "channel", None) is not None:  # open_boundaries: the open-channel time loop
-        from solver.open_boundaries import OpenChannelSimulation as Simulation  # noqa: N806
+    Simulation = time_loop(scene)  # noqa: N806  (serial, open-channel or, under mpiexec, distributed)
     extra = {"scene_file": str(cfg.source), "scene_config": cfg.to_dict()}
     if cfg.relaxation is not None:  # damped settling at rest before t = 0 (under MPI: on every rank alike)
         scene, extra["relaxation"] = _relax(scene, cfg, quiet)

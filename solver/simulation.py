@@ -127,8 +127,6 @@ class Simulation:
 
     def run(self) -> dict:
         """Run to ``t_end``; returns the run record (also written to run.json)."""
-        from . import outputs
-
         self._writers = self._make_outputs()
         w = self._writers
         w.start()

@@ -70,3 +70,21 @@ def simulation_factory(halo=None, rebalance_threshold=0.1, balance=None):
                    balance=balance or "count", **kwargs)
 
     return make
+
+
+def time_loop(scene):
+    """The time-loop constructor for ``scene`` in this process, with ``Simulation``'s signature: under
+    ``mpiexec -n R`` (R > 1) the distributed driver (:func:`simulation_factory`), otherwise the serial
+    loop of the scene's kind -- the open-channel loop when it has open boundaries, else
+    :class:`solver.Simulation`.  The one place that choice is made."""
+    from . import mpi_world_size
+
+    if mpi_world_size() > 1:
+        return simulation_factory()
+    if getattr(scene, "channel", None) is not None:
+        from ..open_boundaries import OpenChannelSimulation
+
+        return OpenChannelSimulation
+    from ..simulation import Simulation
+
+    return Simulation
