@@ -3,7 +3,9 @@ r"""Still water around fixed bodies: measurements from a run folder (issue 3 acc
 Reference state :math:`p=\rho_0g(z_w-z)` (:math:`z_w` the still-water level).
 From ``diagnostics.csv``: the vertical pressure force on each body against
 :math:`\rho_0gV` (V the submerged volume) over time, and the kinetic-energy
-plateau.  From every snapshot: the wall pressure :math:`p_s` of each wet element
+plateau.  The same figures over the last :data:`SETTLED_WINDOW` units of
+:math:`t\sqrt{g/H}` (``*_last``): the water next to a surface-piercing hull settles slowly, so a long run
+is judged on its end.  From every snapshot: the wall pressure :math:`p_s` of each wet element
 (recomputed from the stored particles with the run's own scene) against
 :math:`\rho_0g(z_w-z_s)`, and the number of particles inside a body (winding
 number > 0.5).
@@ -14,6 +16,10 @@ import math
 from pathlib import Path
 
 import numpy as np
+
+#: width of the closing window of a run [units of t sqrt(g/H)] whose force and wall pressures are the
+#: settled state (the Wigley case's slowest decay, measured: a factor 0.88 per 10 units)
+SETTLED_WINDOW = 10.0
 
 
 def _scene(run_dir):
@@ -88,6 +94,8 @@ def measure(run_dir, still_level, volumes):
     out["wall_corrections_final"] = int(d["wall_corrections"][-1])
     series = {"t_nondim": tnd.tolist(), "kinetic_energy": ek.tolist()}
     after = tnd >= 5.0  # after the start-up transient
+    last = tnd >= tnd[-1] - SETTLED_WINDOW
+    out["settled_window_t_nondim"] = [float(tnd[-1] - SETTLED_WINDOW), float(tnd[-1])]
     for name, vol in volumes.items():
         body = out["bodies"][name] = {"reference_force_N": rho0 * g * vol}
         # the pressure integral (force_) and, in runs since it exists, the reaction force (reaction_)
@@ -95,8 +103,12 @@ def measure(run_dir, still_level, volumes):
             if f"{q}_{name}_z" not in d:
                 continue
             fz = np.asarray(d[f"{q}_{name}_z"]) / (rho0 * g * vol)
-            body.update({f"{q}_ratio_final": float(fz[-1]), f"{q}_ratio_mean_after_5": float(fz[after].mean()),
-                         f"{q}_ratio_max_dev_after_5": float(np.abs(fz[after] - 1).max())})
+            body.update({f"{q}_ratio_final": float(fz[-1]),
+                         # None for a run shorter than the start-up transient
+                         f"{q}_ratio_mean_after_5": float(fz[after].mean()) if after.any() else None,
+                         f"{q}_ratio_max_dev_after_5": float(np.abs(fz[after] - 1).max()) if after.any() else None,
+                         f"{q}_ratio_mean_last": float(fz[last].mean()),
+                         f"{q}_ratio_max_dev_last": float(np.abs(fz[last] - 1).max())})
             series[f"{q}_ratio_{name}"] = fz.tolist()
     snaps = []
     for path in sorted(glob.glob(str(run_dir / "snapshots" / "particles_*.h5"))):
@@ -113,4 +125,8 @@ def measure(run_dir, still_level, volumes):
     out["particles_inside_max"] = max(s["particles_inside"] for s in snaps)
     out["p_s_rel_error_p95_final"] = snaps[-1]["p_s_rel_error_p95"]
     out["p_s_rel_error_mean_final"] = snaps[-1]["p_s_rel_error_mean"]
+    closing = [s for s in snaps if s["t_nondim"] >= tnd[-1] - SETTLED_WINDOW - 1e-9]
+    out["p_s_rel_error_mean_last"] = float(np.mean([s["p_s_rel_error_mean"] for s in closing]))
+    out["p_s_rel_error_mean_last_max"] = float(max(s["p_s_rel_error_mean"] for s in closing))
+    out["p_s_rel_error_p95_last"] = float(np.mean([s["p_s_rel_error_p95"] for s in closing]))
     return out, series

@@ -5,12 +5,13 @@ Usage (from the repository root):
     python validation/hydrostatic_bodies/run.py --out results/validation/hydrostatic_bodies [--scale S]
            [--only box|wigley|wigley_deep] [--set numerics.body_pressure_form=symmetric]
 
-Runs ``config/cases/hydrostatic_box.yaml`` (to t sqrt(g/H) = 30) and
-``config/cases/hydrostatic_wigley.yaml`` and ``hydrostatic_wigley_deep.yaml`` (each to t sqrt(g/H) = 30)
-with ``shipwave run`` unless their run
+Runs ``config/cases/hydrostatic_box.yaml`` (to t sqrt(g/H) = 30),
+``config/cases/hydrostatic_wigley.yaml`` (to t sqrt(g/H) = 90: it settles slowly) and
+``hydrostatic_wigley_deep.yaml`` (to 30) with ``shipwave run`` unless their run
 folders under --out are already complete, then measures (``shipwave.body_hydrostatics``): the vertical
 force on the body against rho0 g V, the wall pressure of every wet element against rho0 g depth at every
-snapshot, particles inside a body at every snapshot, the kinetic-energy plateau.  Writes
+snapshot, particles inside a body at every snapshot, the kinetic-energy plateau, each also over the run's
+last 10 units of t sqrt(g/H) (the settled state).  Writes
 ``metrics.json`` and ``hydrostatic_bodies.png``.
 """
 import argparse
@@ -67,15 +68,23 @@ def main(argv=None):
         metrics[case], series[case] = m, s
         body = next(iter(m["bodies"].values()))
         print(f"{case}: dx = {m['dx_m']} m, N = {m['n_particles']}, t sqrt(g/H) = {m['t_nondim_end']:.1f}: "
-              f"F_z/(rho g V) final {body['force_ratio_final']:.4f}, mean after 5 {body['force_ratio_mean_after_5']:.4f} "
-              f"(reaction force: final {body.get('reaction_ratio_final', float('nan')):.4f}, mean {body.get('reaction_ratio_mean_after_5', float('nan')):.4f}); "
+              f"F_z/(rho g V) final {_f(body['force_ratio_final'])}, mean after 5 {_f(body['force_ratio_mean_after_5'])} "
+              f"(reaction force: final {_f(body.get('reaction_ratio_final'))}, mean {_f(body.get('reaction_ratio_mean_after_5'))}); "
               f"p_s error mean/p95 at the end {m['p_s_rel_error_mean_final']:.4f}/{m['p_s_rel_error_p95_final']:.4f}; "
-              f"inside max {m['particles_inside_max']}; E_k plateau {m['kinetic_energy_plateau_rel']:.2e} of M g H/2; "
+              f"inside max {m['particles_inside_max']}; last {m['settled_window_t_nondim'][0]:.0f}-{m['settled_window_t_nondim'][1]:.0f}: "
+              f"reaction mean {_f(body.get('reaction_ratio_mean_last'))}, max dev {_f(body.get('reaction_ratio_max_dev_last'))}, "
+              f"pressure integral mean {_f(body['force_ratio_mean_last'])}, p_s error mean {m['p_s_rel_error_mean_last']:.4f} "
+              f"(worst snapshot {m['p_s_rel_error_mean_last_max']:.4f}); E_k plateau {m['kinetic_energy_plateau_rel']:.2e} of M g H/2; "
               f"wall {m['wall_time_s']:.0f} s")
     (out / "metrics.json").write_text(json.dumps(metrics, indent=2))
     _figure(series, out / "hydrostatic_bodies.png")
     print(f"metrics and figure in {out}")
     return 0
+
+
+def _f(value):
+    """A ratio for the console: four decimals, or '-' where the run has none (shorter than the window)."""
+    return "-" if value is None else f"{value:.4f}"
 
 
 def _figure(series, path):
