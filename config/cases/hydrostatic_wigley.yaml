@@ -8,10 +8,15 @@
 # AND the keel height H - T are whole numbers of dx, so the lattice meets the walls and the keel at dx/2
 # (a keel between two lattice planes leaves a gap that the fill cannot close: 2 g on the layer below it).
 # Exact: vertical force on the half hull = rho0 g V/2, V = (4/9) L B T = 5.207e-3 m^3 -> 25.54 N;
-# p = rho0 g (H - z) on the hull.  Run to t sqrt(g/H) = 30 (t = 3.4 s) from the lattice.  No relaxation:
-# the lattice start puts up to 1.7 g on the layer under the keel and at the thin ends (symmetric form);
-# relaxing against that force packs the particles onto the hull (up to 1.0 dx of shift) and the run then
-# starts with 1.31-1.35 rho0 g V on the hull (measured, docs/validation.md).
+# p = rho0 g (H - z) on the hull.  Run to t sqrt(g/H) = 90 (t = 10.2 s) from the lattice: the water next
+# to the hull settles slowly (at T/4 the force deficit decays by a factor 0.88 per 10 units of t sqrt(g/H),
+# and at t sqrt(g/H) = 30 it is still 2.5 %; docs/validation.md, "Settling"), so the acceptance is judged
+# on the last 10 units (measured at T/6: reaction force 0.993, within 1.3 % at every sample; wall pressures
+# 1.6 % off on average; 3395 s on 2 threads).  body_fill_gap 0: the lattice particles are removed only inside the hull, so the
+# particle volume equals the geometric fluid volume (the default dx/2 leaves the level 1.6 mm low at T/4).
+# No relaxation: the lattice start puts up to 1.7 g on the layer under the keel and at the thin ends
+# (symmetric form); 1 s of damped relaxation lowers the force's early swings (7.3 % -> 3.5 % at T/4) but
+# not the settled state (measured, docs/validation.md).
 
 name: hydrostatic_wigley
 description: "Hydrostatic half tank, H = 0.126 m = 2 T, with a Wigley hull (L = 1 m) fixed at its draft"
@@ -36,8 +41,9 @@ bodies:
 
 numerics:
   dx: 0.0105
+  body_fill_gap: 0.0
 
 run:
-  t_end: 3.4
+  t_end: 10.2
   snapshot_interval: 0.425
   diagnostics_interval: 0.02
