@@ -3,9 +3,9 @@ r"""Still water around fixed bodies: measurements from a run folder (issue 3 acc
 Reference state :math:`p=\rho_0g(z_w-z)` (:math:`z_w` the still-water level).
 From ``diagnostics.csv``: the vertical pressure force on each body against
 :math:`\rho_0gV` (V the submerged volume) over time, and the kinetic-energy
-plateau.  The same figures over the last :data:`SETTLED_WINDOW` units of
-:math:`t\sqrt{g/H}` (``*_last``): the water next to a surface-piercing hull settles slowly, so a long run
-is judged on its end.  From every snapshot: the wall pressure :math:`p_s` of each wet element
+plateau.  The same figures in consecutive windows (a, b] of :data:`SETTLED_WINDOW` units of
+:math:`t\sqrt{g/H}` that end at the end of the run (``windows``; the last one is ``settled``): the water
+next to a surface-piercing hull settles slowly, so a long run is judged on its end.  From every snapshot: the wall pressure :math:`p_s` of each wet element
 (recomputed from the stored particles with the run's own scene) against
 :math:`\rho_0g(z_w-z_s)`, and the number of particles inside a body (winding
 number > 0.5).
@@ -17,9 +17,36 @@ from pathlib import Path
 
 import numpy as np
 
-#: width of the closing window of a run [units of t sqrt(g/H)] whose force and wall pressures are the
-#: settled state (the Wigley case's slowest decay, measured: a factor 0.88 per 10 units)
+#: width of the windows [units of t sqrt(g/H)]; the run's last one is its settled state (the Wigley case's
+#: force deficit decays by a factor of about 0.88 per window, docs/validation.md "Settling")
 SETTLED_WINDOW = 10.0
+
+
+def _windows(tnd, ratios, ek, snaps):
+    """Statistics in the windows (b - SETTLED_WINDOW, b], b = tnd[-1], tnd[-1] - SETTLED_WINDOW, ... > 0.
+
+    ``ratios``: {"<body>/<force|reaction>": F_z/(rho0 g V) per diagnostics row}; ``snaps``: the
+    per-snapshot records of :func:`measure`.  One dict per window, earliest first."""
+    out = []
+    b = float(tnd[-1])
+    while b > 0.0:
+        a = b - SETTLED_WINDOW
+        rows = (tnd > a) & (tnd <= b)
+        sn = [s for s in snaps if a < s["t_nondim"] <= b]
+        w = {"t_nondim": [a, b], "kinetic_energy_mean_J": float(ek[rows].mean()), "ratios": {},
+             "n_snapshots": len(sn)}
+        for key, f in ratios.items():
+            f = f[rows]
+            w["ratios"][key] = {"mean": float(f.mean()), "min": float(f.min()), "max": float(f.max()),
+                                "std": float(f.std()), "max_dev": float(np.abs(f - 1).max())}
+        if sn:
+            w["p_s_rel_error"] = {"mean": float(np.mean([s["p_s_rel_error_mean"] for s in sn])),
+                                  "worst_snapshot_mean": float(max(s["p_s_rel_error_mean"] for s in sn)),
+                                  "p95_mean": float(np.mean([s["p_s_rel_error_p95"] for s in sn])),
+                                  "worst_element": float(max(s["p_s_rel_error_max"] for s in sn))}
+        out.append(w)
+        b = a
+    return out[::-1]
 
 
 def _scene(run_dir):
@@ -94,8 +121,7 @@ def measure(run_dir, still_level, volumes):
     out["wall_corrections_final"] = int(d["wall_corrections"][-1])
     series = {"t_nondim": tnd.tolist(), "kinetic_energy": ek.tolist()}
     after = tnd >= 5.0  # after the start-up transient
-    last = tnd >= tnd[-1] - SETTLED_WINDOW
-    out["settled_window_t_nondim"] = [float(tnd[-1] - SETTLED_WINDOW), float(tnd[-1])]
+    ratios = {}
     for name, vol in volumes.items():
         body = out["bodies"][name] = {"reference_force_N": rho0 * g * vol}
         # the pressure integral (force_) and, in runs since it exists, the reaction force (reaction_)
@@ -106,10 +132,9 @@ def measure(run_dir, still_level, volumes):
             body.update({f"{q}_ratio_final": float(fz[-1]),
                          # None for a run shorter than the start-up transient
                          f"{q}_ratio_mean_after_5": float(fz[after].mean()) if after.any() else None,
-                         f"{q}_ratio_max_dev_after_5": float(np.abs(fz[after] - 1).max()) if after.any() else None,
-                         f"{q}_ratio_mean_last": float(fz[last].mean()),
-                         f"{q}_ratio_max_dev_last": float(np.abs(fz[last] - 1).max())})
+                         f"{q}_ratio_max_dev_after_5": float(np.abs(fz[after] - 1).max()) if after.any() else None})
             series[f"{q}_ratio_{name}"] = fz.tolist()
+            ratios[f"{name}/{q}"] = fz
     snaps = []
     for path in sorted(glob.glob(str(run_dir / "snapshots" / "particles_*.h5"))):
         s = read_snapshot(path)
@@ -125,8 +150,6 @@ def measure(run_dir, still_level, volumes):
     out["particles_inside_max"] = max(s["particles_inside"] for s in snaps)
     out["p_s_rel_error_p95_final"] = snaps[-1]["p_s_rel_error_p95"]
     out["p_s_rel_error_mean_final"] = snaps[-1]["p_s_rel_error_mean"]
-    closing = [s for s in snaps if s["t_nondim"] >= tnd[-1] - SETTLED_WINDOW - 1e-9]
-    out["p_s_rel_error_mean_last"] = float(np.mean([s["p_s_rel_error_mean"] for s in closing]))
-    out["p_s_rel_error_mean_last_max"] = float(max(s["p_s_rel_error_mean"] for s in closing))
-    out["p_s_rel_error_p95_last"] = float(np.mean([s["p_s_rel_error_p95"] for s in closing]))
+    out["windows"] = _windows(tnd, ratios, ek, snaps)
+    out["settled"] = out["windows"][-1]
     return out, series

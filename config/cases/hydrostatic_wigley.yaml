@@ -12,8 +12,9 @@
 # to the hull settles slowly (at T/4 the force deficit decays by a factor 0.88 per 10 units of t sqrt(g/H),
 # and at t sqrt(g/H) = 30 it is still 2.5 %; docs/validation.md, "Settling"), so the acceptance is judged
 # on the last 10 units (measured at T/6: reaction force 0.993, within 1.3 % at every sample; wall pressures
-# 1.6 % off on average; 3395 s on 2 threads).  body_fill_gap 0: the lattice particles are removed only inside the hull, so the
-# particle volume equals the geometric fluid volume (the default dx/2 leaves the level 1.6 mm low at T/4).
+# 1.6 % off on average; 3395 s on 2 threads).  body_fill_gap 0: the lattice particles are removed only
+# inside the hull, so the particle volume equals the geometric fluid volume (the default dx/2 leaves the
+# level 1.6 mm low at T/4).
 # No relaxation: the lattice start puts up to 1.7 g on the layer under the keel and at the thin ends
 # (symmetric form); 1 s of damped relaxation lowers the force's early swings (7.3 % -> 3.5 % at T/4) but
 # not the settled state (measured, docs/validation.md).

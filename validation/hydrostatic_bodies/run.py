@@ -71,10 +71,8 @@ def main(argv=None):
               f"F_z/(rho g V) final {_f(body['force_ratio_final'])}, mean after 5 {_f(body['force_ratio_mean_after_5'])} "
               f"(reaction force: final {_f(body.get('reaction_ratio_final'))}, mean {_f(body.get('reaction_ratio_mean_after_5'))}); "
               f"p_s error mean/p95 at the end {m['p_s_rel_error_mean_final']:.4f}/{m['p_s_rel_error_p95_final']:.4f}; "
-              f"inside max {m['particles_inside_max']}; last {m['settled_window_t_nondim'][0]:.0f}-{m['settled_window_t_nondim'][1]:.0f}: "
-              f"reaction mean {_f(body.get('reaction_ratio_mean_last'))}, max dev {_f(body.get('reaction_ratio_max_dev_last'))}, "
-              f"pressure integral mean {_f(body['force_ratio_mean_last'])}, p_s error mean {m['p_s_rel_error_mean_last']:.4f} "
-              f"(worst snapshot {m['p_s_rel_error_mean_last_max']:.4f}); E_k plateau {m['kinetic_energy_plateau_rel']:.2e} of M g H/2; "
+              f"inside max {m['particles_inside_max']}; {_settled(m)}; "
+              f"E_k plateau {m['kinetic_energy_plateau_rel']:.2e} of M g H/2; "
               f"wall {m['wall_time_s']:.0f} s")
     (out / "metrics.json").write_text(json.dumps(metrics, indent=2))
     _figure(series, out / "hydrostatic_bodies.png")
@@ -83,8 +81,21 @@ def main(argv=None):
 
 
 def _f(value):
-    """A ratio for the console: four decimals, or '-' where the run has none (shorter than the window)."""
+    """A ratio for the console: four decimals, or '-' where there is none (a run shorter than the start-up
+    transient, or one without the reaction column)."""
     return "-" if value is None else f"{value:.4f}"
+
+
+def _settled(m):
+    """The run's last window (shipwave.body_hydrostatics: the settled state) for the console."""
+    w = m["settled"]
+    text = [f"window {w['t_nondim'][0]:.0f}-{w['t_nondim'][1]:.0f}:"]
+    for key, r in w["ratios"].items():
+        text.append(f"{key.split('/')[1]} mean {r['mean']:.4f} [{r['min']:.4f}, {r['max']:.4f}], max dev {r['max_dev']:.4f},")
+    if "p_s_rel_error" in w:
+        e = w["p_s_rel_error"]
+        text.append(f"p_s error mean {e['mean']:.4f} (worst snapshot {e['worst_snapshot_mean']:.4f}, p95 {e['p95_mean']:.4f})")
+    return " ".join(text)
 
 
 def _figure(series, path):
