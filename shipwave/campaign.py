@@ -14,10 +14,12 @@ def add_stage_parsers(sub):
     from .extract.cli import add_parser as extract
 
     from .report.cli import add_parsers as tables_and_report
+    from .thin_ship.cli import add_parser as thin_ship_reference
 
     extract(sub)
     compare(sub)
     tables_and_report(sub)
+    thin_ship_reference(sub)
 
     c = sub.add_parser("campaign", help="run the campaign workflow (Snakemake) and print where the report is",
                        description="Run the Snakefile of the repository checkout with config/config.yaml "
