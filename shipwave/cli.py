@@ -24,6 +24,8 @@ def _parser():
     r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override any scene key, e.g. --set numerics.cfl=1.0 (repeatable)")
     r.add_argument("--quiet", action="store_true", help="no progress lines")
+    r.add_argument("--force", action="store_true",
+                   help="start even if the estimated memory or disk need exceeds this machine's")
     r.set_defaults(func=cmd_run)
     d = sub.add_parser("demo", help="the default demo: a quasi-2D dam break against Martin & Moyce (1952)")
     d.add_argument("--out", default="results/demo", help="output folder (default results/demo)")
@@ -171,6 +173,9 @@ def _cmd_run(args):
     _set_threads(args.threads)
     _check_out(args.out)
     cfg = _load(args.scene, args.scale, args.t_end, args.set)
+    from .config.budget import enforce_budget  # --out writable; memory and disk (exit 2 unless --force)
+
+    enforce_budget(cfg, args.out, force=args.force)
     rec = run_scene(cfg, args.out, quiet=args.quiet)
     return _report(rec, args.out)
 

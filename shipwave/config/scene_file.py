@@ -2,7 +2,7 @@
 
 Order of work: check ``scale`` -> read YAML (syntax, duplicate keys) -> apply
 ``overrides`` -> JSON Schema + finiteness -> fill defaults -> scale dx ->
-cross-field checks -> warnings -> frozen :class:`SceneConfig`.  Any problem
+magnitudes (limits.py) -> cross-field checks -> warnings -> frozen :class:`SceneConfig`.  Any problem
 raises one :class:`SceneError`; nothing else escapes for bad input.
 """
 from __future__ import annotations
@@ -19,6 +19,7 @@ import yaml
 
 from .checks import derive_c0, scene_warnings, semantic_problems
 from .errors import Problem, SceneError, a_type_name, join_path, show
+from .limits import magnitude_problems
 from .model import (AXES, Body, Domain, FluidBlock, Probe, Numerics, OpenBoundariesConfig, Packing, Physics,
                     Relaxation, RunSettings, SceneConfig, Wall)
 from .schema import fill_defaults, schema_problems
@@ -52,6 +53,7 @@ def load_scene(path: str | os.PathLike, scale: float = 1.0,
     _raise_first(fname, schema_problems(data), index, o_paths)
     filled = fill_defaults(data)
     filled["numerics"]["dx"] = filled["numerics"]["dx"] * scale
+    _raise_first(fname, magnitude_problems(filled, scale), index, o_paths)  # dx, c0, t_end beyond reason
     _raise_first(fname, semantic_problems(filled, scale), index, o_paths)
     scene_warnings(filled, fname)
     return _build(filled, Path(fname), scale, applied)

@@ -21,6 +21,7 @@ __all__ = ["load_schema", "schema_problems", "schema_at", "fill_defaults", "SCHE
 
 SCHEMA_RESOURCE = "scene.schema.yaml"
 
+_FLOAT_MAX = 1.7976931348623157e308
 _OPS = {"minimum": ">=", "maximum": "<=", "exclusiveMinimum": ">", "exclusiveMaximum": "<"}
 
 
@@ -65,6 +66,10 @@ def non_finite_problems(data: Any, path: tuple = ()) -> Iterator[Problem]:
     """NaN/inf pass JSON Schema range checks silently, so reject them first."""
     if isinstance(data, float) and not math.isfinite(data):
         yield Problem(path, f"must be a finite number (got {show(data)})", _fix(path))
+    elif isinstance(data, int) and not isinstance(data, bool) and abs(data) > _FLOAT_MAX:
+        # a whole number beyond 1.8e308 cannot become a float (OverflowError when the scene is built)
+        yield Problem(path, f"must be a finite number (got a whole number with {len(str(abs(data)))} digits, "
+                      "beyond the largest float 1.8e308)", _fix(path))
     elif isinstance(data, dict):
         for k, v in data.items():
             yield from non_finite_problems(v, path + (k,))

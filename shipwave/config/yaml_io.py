@@ -57,7 +57,10 @@ def read_scene_yaml(path: str | os.PathLike) -> tuple[Any, LineIndex]:
         raise SceneError(fname, f"cannot be read ({exc.strerror or exc})",
                          "check that the file exists and is readable by you") from None
 
-    loader = _SceneLoader(text)
+    try:
+        loader = _SceneLoader(text)  # the reader checks the characters here
+    except yaml.reader.ReaderError as exc:
+        raise _reader_error(fname, text, exc) from None
     try:
         node = loader.get_single_node()
         if node is None:
@@ -66,6 +69,8 @@ def read_scene_yaml(path: str | os.PathLike) -> tuple[Any, LineIndex]:
             index: LineIndex = {}
             _index_node(fname, node, (), index, set())
             data = loader.construct_document(node)
+    except yaml.reader.ReaderError as exc:
+        raise _reader_error(fname, text, exc) from None
     except yaml.MarkedYAMLError as exc:
         raise _syntax_error(fname, exc) from None
     except yaml.YAMLError as exc:
@@ -77,6 +82,20 @@ def read_scene_yaml(path: str | os.PathLike) -> tuple[Any, LineIndex]:
     finally:
         loader.dispose()
     return data, index
+
+
+def _reader_error(fname: str, text: str, exc: yaml.reader.ReaderError) -> SceneError:
+    """A control character (NUL, ...) that YAML does not allow: name its line and column."""
+    pos = max(0, int(exc.position or 0))
+    line = text.count("\n", 0, pos) + 1
+    column = pos - (text.rfind("\n", 0, pos) + 1) + 1
+    char = exc.character if isinstance(exc.character, str) else chr(exc.character or 0)
+    err = SceneError(fname, f"contains the control character U+{ord(char):04X}, which YAML does not "
+                     "allow (a binary file, or text pasted with invisible characters)",
+                     "give a YAML text file; delete the character in an editor that shows it",
+                     where=f"line {line}, column {column}")
+    err.line = line
+    return err
 
 
 def _one_line(text: str) -> str:
@@ -113,7 +132,8 @@ def _index_node(fname: str, node: yaml.Node, path: tuple, index: LineIndex,
     index.setdefault(path, node.start_mark.line + 1)
     if id(node) in stack:
         raise SceneError(fname, "uses a recursive alias",
-                         "write the scene as plain nested mappings and lists", where=_pos(node))
+                         "write the scene as plain nested mappings and lists", where=_pos(node),
+                         line=node.start_mark.line + 1)
     if isinstance(node, yaml.MappingNode):
         stack.add(id(node))
         seen: dict[str, int] = {}
@@ -126,7 +146,8 @@ def _index_node(fname: str, node: yaml.Node, path: tuple, index: LineIndex,
                     fname, f"a key ({_one_line(str(getattr(key_node, 'value', '?')))}) "
                     "is not a name",
                     "use plain words as keys, e.g. dx: 0.01 (quote it if it looks like a number)",
-                    key=join_path(path) if path else None, where=_pos(key_node))
+                    key=join_path(path) if path else None, where=_pos(key_node),
+                    line=key_node.start_mark.line + 1)
             key = key_node.value
             line = key_node.start_mark.line + 1
             if key in seen:
