@@ -8,6 +8,7 @@ inflow buffers that create particles) is used as it is; ids without a t = 0
 record get :math:`\\rho_0\\Delta x^3`.
 """
 import json
+import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -15,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from solver.io import read_snapshot
+from solver.io.snapshot import SnapshotError, snapshot_info
 
 _SNAP = re.compile(r"^particles_(\d+)\.h5$")
 
@@ -62,25 +64,37 @@ def load_run(run_dir) -> RunData:
     if not rj.is_file():
         raise RunDataError(f"{rj}: no run record. Fix: give the folder that 'shipwave run --out DIR' wrote.")
     try:
-        record = json.loads(rj.read_text())
-    except json.JSONDecodeError as exc:
+        record = json.loads(rj.read_text(encoding="utf-8"))
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise RunDataError(f"{rj}: not valid JSON ({exc}). Fix: re-run the solver for this folder.") from None
+    except OSError as exc:
+        raise RunDataError(f"{rj}: cannot be read ({exc.strerror or exc}). Fix: check the folder's permissions.") from None
+    if not isinstance(record, dict):
+        raise RunDataError(f"{rj}: not a run record (a JSON {type(record).__name__}, not an object). "
+                           "Fix: give the folder that 'shipwave run --out DIR' wrote.")
     status = record.get("status")
     if status != "completed":
         raise RunDataError(f"{rj}: status is {status!r}, not 'completed' (error: {record.get('error')}). "
                            "Fix: re-run the case; only completed runs are extracted.")
     scene = record.get("scene") or {}
+    if not isinstance(scene, dict):
+        scene = {}
     missing = [k for k in ("dx", "h", "rho0", "kernel") if k not in scene]
-    if missing or "scene_config" not in record:
+    if missing or not isinstance(record.get("scene_config"), dict):
         raise RunDataError(f"{rj}: key(s) {', '.join(missing or ['scene_config'])} missing from the record. "
                            "Fix: re-run with the current 'shipwave run'.")
+    for k in ("dx", "h", "rho0"):
+        v = scene[k]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
+            raise RunDataError(f"{rj}: scene.{k} is {v!r}, not a positive number. Fix: re-run the case with the "
+                               "current 'shipwave run' (the record is damaged).")
     snaps = []
     for p in sorted((run_dir / "snapshots").glob("particles_*.h5")):
         if _SNAP.match(p.name):
-            import h5py
-
-            with h5py.File(p, "r") as f:
-                snaps.append((float(f.attrs["time"]), p))
+            try:  # metadata only: a truncated, foreign or incomplete file stops here, naming it
+                snaps.append((snapshot_info(p)[0], p))
+            except SnapshotError as exc:
+                raise RunDataError(str(exc)) from None
     if not snaps:
         raise RunDataError(f"{run_dir / 'snapshots'}: no particle snapshots. Fix: re-run the case "
                            "(run.snapshot_interval sets how many are written).")

@@ -27,7 +27,7 @@ import numpy as np
 from .atomic import atomic_path
 from .xdmf import CONNECTIVITY, GridSpec, write_xdmf
 
-__all__ = ["SnapshotWriter", "SnapshotEntry", "read_snapshot", "REQUIRED_FIELDS"]
+__all__ = ["SnapshotWriter", "SnapshotEntry", "read_snapshot", "snapshot_info", "SnapshotError", "REQUIRED_FIELDS"]
 
 #: Mandatory fields and the dtype and trailing shape they are stored with.
 REQUIRED_FIELDS = {
@@ -173,6 +173,58 @@ def _create(h5: h5py.File, name: str, arr: np.ndarray, force: bool = False) -> N
         h5.create_dataset(name, data=arr)
 
 
+class SnapshotError(ValueError):
+    """A file that is not a readable snapshot of :class:`SnapshotWriter`: missing, truncated, foreign
+    HDF5, or missing a field.  ``str(err)`` names the file, what is wrong and the fix."""
+
+    def __init__(self, path, problem: str, fix: str = "re-run the case (the snapshot is damaged or not "
+                 "one written by 'shipwave run')"):
+        self.path = pathlib.Path(path)
+        super().__init__(f"{path}: {problem}. Fix: {fix}.")
+
+
+def _open(path) -> h5py.File:
+    p = pathlib.Path(path)
+    if not p.is_file():
+        raise SnapshotError(p, "does not exist" if not p.exists() else "is not a file",
+                            "give the path of a snapshot file snapshots/particles_<step>.h5 of a run folder")
+    try:
+        return h5py.File(p, "r")
+    except OSError as exc:
+        size = p.stat().st_size
+        raise SnapshotError(p, f"is not a readable HDF5 file ({size} bytes; truncated, or not HDF5: "
+                            f"{' '.join(str(exc).split())})") from None
+
+
+def _check_layout(h5: h5py.File, path) -> tuple[float, int, int]:
+    """(time, step, n_particles) of an open snapshot whose attributes and required fields are in order."""
+    try:
+        time, step, n = (np.asarray(h5.attrs[k]) for k in ("time", "step", "n_particles"))
+    except KeyError as exc:
+        raise SnapshotError(path, f"is an HDF5 file but not a shipwave snapshot (no root attribute {exc})") from None
+    if time.shape != () or time.dtype.kind not in "fiu" or not math.isfinite(float(time)):
+        raise SnapshotError(path, f"has a bad 'time' attribute ({time!r}): need a finite number")
+    for name, v in (("step", step), ("n_particles", n)):
+        if v.shape != () or v.dtype.kind not in "iu" or int(v) < 0:
+            raise SnapshotError(path, f"has a bad '{name}' attribute ({v!r}): need a whole number >= 0")
+    n = int(n)
+    for name, (dtype, trailing) in REQUIRED_FIELDS.items():
+        ds = h5.get(name)
+        if not isinstance(ds, h5py.Dataset):
+            raise SnapshotError(path, f"has no '{name}' dataset (a snapshot holds {', '.join(REQUIRED_FIELDS)})")
+        if ds.shape != (n, *trailing) or ds.dtype.kind != np.dtype(dtype).kind:
+            raise SnapshotError(path, f"dataset '{name}' is {ds.dtype} {ds.shape}; a snapshot of {n} particles "
+                                      f"has {np.dtype(dtype)} {(n, *trailing)}")
+    return float(time), int(step), n
+
+
+def snapshot_info(path: str | os.PathLike) -> tuple[float, int, int]:
+    """``(time, step, n_particles)`` of a snapshot, reading only its metadata; raises
+    :class:`SnapshotError` if it is missing, truncated, foreign or lacks a required field."""
+    with _open(path) as h5:
+        return _check_layout(h5, path)
+
+
 def read_snapshot(path: str | os.PathLike) -> dict:
     """Read a snapshot written by :class:`SnapshotWriter`.
 
@@ -187,12 +239,23 @@ def read_snapshot(path: str | os.PathLike) -> dict:
         Every root dataset as a numpy array (dtype as stored), plus
         ``"time"`` (float) and ``"step"`` (int).  The auxiliary ``/xdmf``
         group is not returned.
+
+    Raises
+    ------
+    SnapshotError
+        The file is missing, truncated, not HDF5, not a snapshot (no time/step/n_particles
+        attributes), lacks a required field or has one of the wrong shape, or its data cannot
+        be read (damaged); the message names the file.
     """
     out: dict = {}
-    with h5py.File(path, "r") as h5:
-        for name, obj in h5.items():
-            if isinstance(obj, h5py.Dataset):
-                out[name] = obj[()]
-        out["time"] = float(h5.attrs["time"])
-        out["step"] = int(h5.attrs["step"])
+    with _open(path) as h5:
+        time, step, _ = _check_layout(h5, path)
+        try:
+            for name, obj in h5.items():
+                if isinstance(obj, h5py.Dataset):
+                    out[name] = obj[()]
+        except (OSError, RuntimeError) as exc:  # a damaged chunk or filter pipeline
+            raise SnapshotError(path, f"its data cannot be read ({' '.join(str(exc).split())})") from None
+        out["time"] = time
+        out["step"] = step
     return out
