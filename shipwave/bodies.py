@@ -41,8 +41,10 @@ def _hull(cfg, j, b, size):
     try:
         if b.kind == "file":
             from .hull import read_elements
+            from .hull.io import check_body_fits
 
             hull = read_elements(b.param("path"))
+            check_body_fits(hull, cfg.domain.min, cfg.domain.max, cfg.numerics.dx)  # units, place (HullError)
             _check_file_element_size(cfg, j, b, hull)
             return hull
         from .hull import make_body
