@@ -3,7 +3,7 @@
     shipwave reference --hull wigley [--beam B --draft T] --fn FN --out FILE.nc
     shipwave reference --hull HULL.h5 [--bow-x X] --fn FN --out FILE.nc
         [--length L] [--gravity g] [--x-range X0 X1] [--y-range Y0 Y1] [--spacing S]
-        [--lambda-min LM | --dx DX] [--t-max T] [--profile-epsilon E]
+        [--lambda-min LM | --dx DX] [--t-max T] [--profile-epsilon E] [--profile-spacing D]
 
 Michell's Cw, the Kelvin free-wave field eta(time, y, x) and the linear profile along the hull
 (:mod:`.netcdf` lists the variables).  Defaults are non-dimensional: L = 1, g = 1, U = Fn sqrt(g L).
@@ -63,6 +63,8 @@ def add_parser(sub):
                         "filter is e^-16)")
     p.add_argument("--profile-epsilon", type=float, default=None,
                    help="Rayleigh damping of the FFT hull profile [1/m] (default 0.5/L)")
+    p.add_argument("--profile-spacing", type=float, default=None,
+                   help="FFT grid spacing of the hull profile [m] (default L/100; its stations are the grid columns)")
     p.set_defaults(func=main_args)
     return p
 
@@ -113,6 +115,7 @@ def _settings(args, hull):
     _positive("dx", args.dx, "the SPH particle spacing in metres")
     _positive("t-max", args.t_max, "the |tan theta| range")
     _positive("profile-epsilon", args.profile_epsilon, "the Rayleigh damping in 1/m")
+    _positive("profile-spacing", args.profile_spacing, "the FFT grid spacing in metres")
     for opt in ("x_range", "y_range"):
         v = getattr(args, opt)
         if v is not None and not (math.isfinite(v[0]) and math.isfinite(v[1]) and v[1] > v[0]):
@@ -148,7 +151,7 @@ def main_args(args) -> int:
     lam_min = args.lambda_min if args.dx is None else LAMBDA_MIN_PER_DX * args.dx
     mi = michell_resistance(hull, fn, gravity=g)
     eta, info = free_wave_grid(hull, fn, x, y, gravity=g, lambda_min=lam_min, t_max=args.t_max)
-    xs, ys, eh, pinfo = hull_profile(hull, fn, gravity=g, epsilon=args.profile_epsilon)
+    xs, ys, eh, pinfo = hull_profile(hull, fn, gravity=g, epsilon=args.profile_epsilon, spacing=args.profile_spacing)
     band = ("none" if lam_min is None else
             f"exp(-(kappa/kappa_c)^2), kappa = K0 sec^2 theta, kappa_c = 2 pi/lambda_min, lambda_min = {lam_min:g} m"
             + (f" = {LAMBDA_MIN_PER_DX:g} dx, dx = {args.dx:g} m" if args.dx is not None else ""))

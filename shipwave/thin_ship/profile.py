@@ -34,17 +34,20 @@ PROFILE_DEFAULTS = {"epsilon_L": 0.5, "spacing_L": 0.01, "box_x_L": 24.0, "box_y
 
 def _spectrum_table(hull, kx, k_nodes):
     """S(k_x, k_j) on the FFT's k_x by the nodes k_j (4-point Lagrange interpolation in k follows)."""
-    out = np.empty((kx.size, k_nodes.size), dtype=complex)
+    # f_x is real, so S(-k_x, k) = conj S(k_x, k): evaluate on |k_x| once
+    ak, inv = np.unique(np.abs(kx), return_inverse=True)
+    out = np.empty((ak.size, k_nodes.size), dtype=complex)
     for j, kj in enumerate(k_nodes):
-        out[:, j] = hull.spectrum(kx, np.full_like(kx, kj))
-    return out
+        out[:, j] = hull.spectrum(ak, np.full_like(ak, kj))
+    out = out[inv]
+    return np.where((kx < 0)[:, None], np.conj(out), out)
 
 
 def _interp_k(table, k_nodes, k):
     """Cubic (4-point Lagrange) interpolation of table[i, :] at k[i, :] on the uniform k_nodes."""
     h = k_nodes[1] - k_nodes[0]
-    j = np.clip(np.floor(k / h).astype(int) - 1, 0, k_nodes.size - 4)
-    u = k / h - j  # in [1, 2) away from the ends
+    j = np.clip(np.floor((k - k_nodes[0]) / h).astype(int) - 1, 0, k_nodes.size - 4)
+    u = (k - k_nodes[j]) / h  # in [1, 2): k between the middle two of the four nodes
     rows = np.arange(table.shape[0])[:, None]
     f = [table[rows, j + m] for m in range(4)]
     l0 = -(u - 1) * (u - 2) * (u - 3) / 6.0
@@ -99,7 +102,7 @@ def hull_profile(hull, fn, length=None, gravity=1.0, epsilon=None, spacing=None,
     else:  # mesh: S(k_x, k) is smooth in k on the scale 1/draft: tabulate in k, interpolate (cubic)
         hk = 0.4 / hull.draft
         k_nodes = np.arange(-1, int(math.ceil(K.max() / hk)) + 3) * hk
-        table = _spectrum_table(hull, kx, np.abs(k_nodes))
+        table = _spectrum_table(hull, kx, k_nodes)  # one node below k = 0 (S is smooth there too)
         S = _interp_k(table, k_nodes, K)
     den = K0 * K - KX**2 + 1j * eps * KX
     zhat = np.zeros_like(S)
