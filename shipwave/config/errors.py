@@ -14,7 +14,7 @@ import re
 from typing import Any, Sequence
 
 __all__ = ["SceneError", "SceneWarning", "Problem", "show", "join_path", "type_name",
-           "a_type_name", "show_plain"]
+           "a_type_name", "show_plain", "printable"]
 
 
 class SceneWarning(UserWarning):
@@ -70,7 +70,16 @@ class SceneError(Exception):
             s = "" if self.more == 1 else "s"
             msg += (f" ({self.more} more problem{s} found in this scene; "
                     "they are reported once this one is fixed.)")
-        super().__init__(msg)
+        super().__init__(printable(msg))
+
+
+_CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f\u2028\u2029]")
+
+
+def printable(text: str) -> str:
+    """``text`` with control characters (newlines, tabs, NUL, ...) written as escapes, so that a key or
+    value taken from a hostile file cannot break the one-paragraph message."""
+    return _CONTROL.sub(lambda m: m.group().encode("unicode_escape").decode("ascii"), text)
 
 
 def _sentence(text: str) -> str:

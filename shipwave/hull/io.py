@@ -111,8 +111,8 @@ def read_elements(path: str | os.PathLike) -> HullElements:
                                          f"{FORMAT_VERSION}", "write it again with this version of `shipwave hull`")
             el = HullElements(centroid=h["elements/centroid"][...], area=h["elements/area"][...],
                               normal=h["elements/normal"][...], vertices=h["mesh/vertices"][...],
-                              faces=h["mesh/faces"][...].astype(np.int64), attrs=attrs)
-    except (OSError, KeyError, ValueError, TypeError, RuntimeError) as exc:
+                              faces=h["mesh/faces"][...], attrs=attrs)
+    except (OSError, KeyError, ValueError, TypeError, RuntimeError, OverflowError) as exc:
         raise HullError(subject, f"cannot be read as a shipwave-hull file ({' '.join(str(exc).split())})",
                         "write it again with `shipwave hull`") from None
     _check_arrays(el, subject)
@@ -135,6 +135,10 @@ def _check_arrays(el: HullElements, subject: str) -> None:
     if n == 0 or isinstance(declared, (bool, str)) or not np.isscalar(declared) or declared != n:
         raise HullError(subject, f"holds {n} elements but its n_elements attribute says {el.attrs.get('n_elements')!r}",
                         "write it again with `shipwave hull`")
+    if el.faces.dtype.kind not in "iu":
+        raise HullError(subject, f"/mesh/faces holds {el.faces.dtype} values, not vertex numbers",
+                        "write it again with `shipwave hull`")
+    el.faces = el.faces.astype(np.int64)
     if (el.faces < 0).any() or (el.faces >= nv).any():
         raise HullError(subject, f"/mesh/faces refers to vertices outside 0..{nv - 1}", "write it again with `shipwave hull`")
     if not (el.area > 0).all() or not np.allclose(np.linalg.norm(el.normal, axis=1), 1.0, atol=1e-6):
