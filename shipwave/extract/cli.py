@@ -70,7 +70,11 @@ def main_args(args) -> int:
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         return _bad(f"--out {out}: exists and is not a folder. Fix: give a folder for the NetCDF files.")
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:  # e.g. under a regular file, on a read-only or virtual file system (/proc)
+        return _bad(f"--out {out}: the folder cannot be created ({exc.strerror or exc}). Fix: give an output "
+                    "folder on a writable disk, e.g. --out results/extract.")
     spec = ExtractSpec(args.spacing, args.x_range, args.y_range, args.z_range, probes, list(args.cut), args.average)
     prod = extract(run, spec)
     s = prod.spec
@@ -78,7 +82,11 @@ def main_args(args) -> int:
                 "probes": [list(p) for p in s.probes], "cuts_y_m": s.cuts, "mean_window_s": list(prod.mean_window),
                 "method": "colour function C = sum V_j W(x - r_j), highest C = 0.5 crossing, march step dx/2",
                 "overturning_columns_per_snapshot": prod.overturning_columns.tolist()}
-    paths = write_products(prod, run, out, settings)
+    try:
+        paths = write_products(prod, run, out, settings)
+    except OSError as exc:  # a full disk: every product is written atomically, so no partial file is left
+        return _bad(f"--out {out}: writing the products failed ({exc.strerror or exc}); no partial file was left. "
+                    "Fix: free disk space, or give --out on a disk with room.")
     import numpy as np
 
     n_nan = int(np.isnan(prod.eta).sum())
