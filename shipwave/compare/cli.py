@@ -4,7 +4,11 @@ Kinds: ``series`` (probe time series against mapped experimental gauges),
 ``cut`` (longitudinal wave cut), ``field`` (elevation map, contour panels),
 ``front`` (dam-break surge front, Martin & Moyce 1952), ``hydrostatic``
 (still-water tank against rho0 g H), ``jet`` (Break1/Break2 plunging jet and
-mass balance against the seed's Table I).  Exit codes: 0 done, 2 bad input.
+mass balance against the seed's Table I), ``hull-profile`` (wave profile along
+a hull against the Wigley experiments), ``resistance`` (Cw against the Wigley
+resistance tests and Michell), ``wave-pattern`` (Kelvin angle, transverse
+wavelength, map correlation and upstream noise against the thin-ship map; ship
+frame: bow at x = 0).  Exit codes: 0 done, 2 bad input.
 """
 import json
 import sys
@@ -56,6 +60,38 @@ def add_parser(sub):
     j.add_argument("--window", type=float, nargs=2, default=None, metavar=("T0", "T1"),
                    help="time window of the mass balance [s] (default: t > 4 s to the end)")
     common(j)
+    hp = ks.add_parser("hull-profile", help="wave profile along a hull against the Wigley experiments (U. Tokyo, SRI)")
+    hp.add_argument("--sim", required=True, help="eta_hull.nc of shipwave extract (eta_mean_<body>(x_<body>))")
+    hp.add_argument("--fn", type=float, required=True, help="Froude number U/sqrt(g L) (selects the experiment)")
+    hp.add_argument("--body", default=None, help="body name in eta_hull.nc (default: the only one)")
+    hp.add_argument("--length", type=float, default=None, help="ship length L [m] (default: from the run's scene)")
+    hp.add_argument("--gravity", type=float, default=None, help="g [m/s^2] (default: from the run's scene)")
+    hp.add_argument("--bow-x", type=float, default=None,
+                    help="x of the bow in the scene frame [m] (default: from the scene's Wigley body, else 0)")
+    hp.add_argument("--reference", default=None,
+                    help="profile table instead of the packaged one: '%%x,Curve1[,Curve2]', x/L with the bow at -0.5, "
+                         "2 g zeta/U^2")
+    common(hp)
+    rs = ks.add_parser("resistance", help="wave resistance Cw against the Wigley resistance tests and Michell")
+    rs.add_argument("--sim", required=True, help="wave_resistance.nc of the run (cw_pressure_mean, cw_reaction_mean)")
+    rs.add_argument("--fn", type=float, required=True, help="Froude number U/sqrt(g L)")
+    rs.add_argument("--michell", default=None, help="thin-ship reference file of 'shipwave reference' (Michell Cw)")
+    common(rs)
+    wp = ks.add_parser("wave-pattern", help="time-mean map against the thin-ship map: Kelvin angle, lambda_T, "
+                                            "correlation, upstream noise, contour map (seed Fig. 13)")
+    wp.add_argument("--sim", required=True, help="eta_mean_full.nc (or eta_mean.nc) of shipwave extract")
+    wp.add_argument("--reference", required=True, help="thin-ship reference map of 'shipwave reference --out FILE.nc'")
+    wp.add_argument("--fn", type=float, required=True, help="Froude number U/sqrt(g L)")
+    wp.add_argument("--x-window", type=float, nargs=2, default=None, metavar=("X0", "X1"),
+                    help="x range analysed [m] (default: the bow to the steady-region limit of the run)")
+    wp.add_argument("--y-window", type=float, nargs=2, default=None, metavar=("Y0", "Y1"),
+                    help="|y| range of the cuts of the Kelvin-angle fit [m] (default: away from the hull, inside "
+                         "the x window)")
+    wp.add_argument("--length", type=float, default=None, help="ship length L [m] (default: from the reference file)")
+    wp.add_argument("--gravity", type=float, default=None, help="g [m/s^2] (default: from the files)")
+    wp.add_argument("--upstream-margin", type=float, default=None,
+                    help="upstream noise over x <= -margin [m] (default 0.1 L)")
+    common(wp)
     return p
 
 
@@ -81,7 +117,8 @@ def _case_name(run):
 
 
 def main_args(args) -> int:
-    from .kinds import compare_cut, compare_field, compare_front, compare_hydrostatic, compare_jet, compare_series
+    from .kinds import (compare_cut, compare_field, compare_front, compare_hull_profile, compare_hydrostatic,
+                        compare_jet, compare_resistance, compare_series, compare_wave_pattern)
     from .reference import ReferenceError, load_mapping
 
     try:
@@ -91,7 +128,7 @@ def main_args(args) -> int:
         return 2
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    for opt in ("sim", "run", "reference"):
+    for opt in ("sim", "run", "reference", "michell"):
         v = getattr(args, opt, None)
         if v is not None and not Path(v).exists():
             print(f"shipwave compare: --{opt} {v}: not found. Fix: give the product of the earlier stage "
@@ -109,6 +146,14 @@ def main_args(args) -> int:
             doc = compare_front(args.run, args.column_width, out, case, args.z_max, targets)
         elif args.kind == "jet":
             doc = compare_jet(args.run, out, case, args.window, targets)
+        elif args.kind == "hull-profile":
+            doc = compare_hull_profile(args.sim, args.fn, out, case, args.body, args.length, args.gravity,
+                                       args.reference, args.bow_x, targets)
+        elif args.kind == "resistance":
+            doc = compare_resistance(args.sim, args.fn, out, case, args.michell, targets)
+        elif args.kind == "wave-pattern":
+            doc = compare_wave_pattern(args.sim, args.reference, args.fn, out, case, args.x_window, args.y_window,
+                                       args.length, args.gravity, args.upstream_margin, targets)
         else:
             doc = compare_hydrostatic(args.run, args.depth, out, case, args.eta_mean, targets)
     except (ReferenceError, ValueError, KeyError) as exc:

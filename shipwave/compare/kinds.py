@@ -275,3 +275,191 @@ def compare_jet(run_dir, out_dir, case, window=None, targets=None):
     return {"kind": "jet", "case": case, "reference": "seed Table I (H_pj = 0.5 H)", **res,
             "H_pj_series": [{k: r[k] for k in ("time", "H_pj", "crest", "n_fluid")} for r in series],
             "summary": summary, "primary": "H_pj_over_H_error", "figures": figs}
+
+
+# ---------------------------------------------------------------------------------------------
+# ship waves (functions of shipwave.analysis; ship frame: bow at x = 0, x downstream)
+
+
+def compare_hull_profile(sim_nc, fn, out_dir, case, body=None, length=None, gravity=None, reference=None,
+                         bow_x=None, targets=None):
+    """The time-mean wave profile along a hull (``eta_hull.nc``) against the Wigley experiments at ``fn``
+    (U. Tokyo and SRI, or the table ``reference``), in 2 g zeta/U^2 against x/L from the FP
+    (:mod:`shipwave.analysis.hull_profile`)."""
+    from shipwave.analysis import hull_profile as hp
+    from shipwave.analysis._common import resolve_scales, run_parameters, speed
+    from shipwave.analysis.figures import profile_figure
+
+    body, x, eta, attrs = hp.read_sim_profile(sim_nc, body)
+    L, g, x0 = resolve_scales(fn, length, gravity, [run_parameters(attrs)], body, f"--sim {sim_nc}")
+    x0 = x0 if bow_x is None else float(bow_x)
+    xi, z = hp.to_profile_units(x, eta, fn, L, g, x0)
+    exps = hp.read_profile(fn, reference)
+    results, summary = {}, []
+    for label, (xe, ze) in exps.items():
+        m = hp.profile_metrics(xi, z, xe, ze)
+        results[label] = m
+        tag = "ut" if label == "U. Tokyo" else label.lower().replace(" ", "_").replace(".", "")
+        r = m["correlation"]
+        summary += [
+            _row(f"nrms_profile_{tag}", m["nrms_bow_peak"], "1", f"RMS of 2 g zeta/U^2 - {label} over "
+                 f"{m['n_stations']} stations / the {label} bow peak {m['bow_peak_exp']:.3g}", targets),
+            _row(f"decorrelation_profile_{tag}", None if r is None else 1.0 - r, "1",
+                 f"1 - Pearson r of the profile and {label}", targets),
+            _row(f"phase_lag_profile_{tag}", m["phase_lag_xi"], "L",
+                 f"cross-correlation shift of the profile against {label} (> 0: shipwave aft)", targets)]
+    fig = Path(out_dir) / "hull_profile.png"
+    def _g(v, f):
+        return "n/a" if v is None else format(v, f)
+
+    text = "\n".join(f"{lab}: NRMS {_g(m['nrms_bow_peak'], '.3f')}, r {_g(m['correlation'], '.3f')}, "
+                     f"lag {_g(m['phase_lag_xi'], '.3g')} L" for lab, m in results.items())
+    profile_figure((xi, z), exps, fig, f"{case}: wave profile along {body}, Fn {fn:g}", text=text)
+    return {"kind": "hull-profile", "case": case, "body": body, "froude_number": fn, "length_m": L,
+            "gravity_m_s2": g, "bow_x_m": x0, "speed_m_s": speed(fn, L, g),
+            "reference": str(reference) if reference else str(hp.profile_file(fn)),
+            "citation": "McCarthy 1985 DTNSRDC-85/011, digitised from Hendrix & Noblesse (mathLab/WaveBEM)",
+            "series": results, "summary": summary, "primary": summary[0]["metric"], "figures": [fig.name]}
+
+
+def compare_resistance(sim_nc, fn, out_dir, case, michell=None, targets=None):
+    """Cw of a run (``wave_resistance.nc``, window means) against the SRI / U. Tokyo resistance series at
+    ``fn`` and, when given, Michell's value of a thin-ship reference file (:mod:`shipwave.analysis.resistance`)."""
+    from shipwave.analysis import resistance as rs
+    from shipwave.analysis._common import check_froude
+    from shipwave.analysis.figures import resistance_figure
+
+    sim = rs.read_sim_resistance(sim_nc)
+    check_froude(fn, sim["froude_number"], f"--sim {sim_nc}")
+    mcw = None
+    if michell is not None:
+        mcw, mattrs = rs.read_michell(michell)
+        check_froude(fn, mattrs.get("froude_number"), f"--michell {michell}")
+    res = rs.resistance_comparison(sim, fn, mcw)
+    if res["experiment"]["n"] == 0:
+        raise ReferenceError(f"--fn {fn:g}: no experimental Wigley Cw series covers this Froude number (the series "
+                             "span about Fn 0.06-0.41). Fix: give --fn inside that range.")
+    rel = res["relative"]
+    summary = []
+    for q, what in (("cw_pressure", "hull pressure integral"), ("cw_reaction", "reaction force")):
+        if sim[q] is None:
+            continue
+        summary.append(_row(f"{q}_vs_experiment", rel[q]["experimental_mean"], "1",
+                            f"Cw ({what}) / mean of the {res['experiment']['n']} experimental series at Fn {fn:g} - 1",
+                            targets))
+        if mcw is not None:
+            summary.append(_row(f"{q}_vs_michell", rel[q]["michell"], "1", f"Cw ({what}) / Michell's Cw - 1", targets))
+    summary.append(_row("experimental_spread", res["experiment"]["spread"] / res["experiment"]["mean"], "1",
+                        "(max - min) / mean of the experimental series at Fn", targets))
+    fig = Path(out_dir) / "resistance.png"
+    resistance_figure(rs.read_resistance_series(), fn, {"pressure": sim["cw_pressure"], "reaction": sim["cw_reaction"]},
+                      mcw, fig, f"{case}: wave resistance, Fn {fn:g}", time=sim["time"],
+                      sim_series={k: sim[f"cw_{k}_series"] for k in ("pressure", "reaction")}, window=sim["window_s"])
+    return {"kind": "resistance", "case": case, "froude_number": fn,
+            "reference": "SRI + U. Tokyo resistance tests (McCarthy 1985, digitised by mathLab/WaveBEM)"
+                         + ("; Michell: " + str(michell) if michell else ""),
+            "cw_pressure": sim["cw_pressure"], "cw_reaction": sim["cw_reaction"], "mean_window_s": sim["window_s"],
+            **res, "summary": summary, "primary": summary[0]["metric"], "figures": [fig.name]}
+
+
+def _default_windows(sim, ref, fn, L, g, x_bow, x_window, y_window):
+    """(x_window, y_window, steady) for compare_wave_pattern: x from the bow to the steady-region limit
+    of the run (ship_reference 3.8), |y| from max(0.1 L, 1.5 half-breadths) to where the diverging front
+    still lies inside the x window (tan 19.47 deg, less half a cusp wavelength)."""
+    import math as _m
+
+    from shipwave.analysis import KELVIN_ANGLE_DEG, steady_region_limit, transverse_wavelength_theory
+    from shipwave.analysis._common import run_parameters
+
+    p = run_parameters(sim["attrs"])
+    steady = {"x_limit_m": None, "note": "the map records no run (scene_config): no steady-region limit"}
+    if p["from_run"] and p["speed"] is not None and sim["time_bounds"] is not None:
+        t0, ramp = sim["time_bounds"][0], p["ramp_time"] or 0.0
+        lim = steady_region_limit(t0, p["speed"], ramp, x_bow)
+        steady = {"x_limit_m": lim, "start_of_mean_window_s": t0, "ramp_time_s": ramp, "speed_m_s": p["speed"],
+                  "note": "x_bow + U (t0 - ramp/2)/2"}
+    x_hi = min(sim["x"].max(), ref["x"].max())
+    if x_window is None:
+        x1 = x_hi if steady["x_limit_m"] is None else min(x_hi, steady["x_limit_m"])
+        if not x1 > x_bow:
+            raise ReferenceError(f"the steady pattern of --sim has filled nothing behind the bow yet (limit "
+                                 f"{steady['x_limit_m']:g} m at the start of the mean window). Fix: average a later "
+                                 "window, or give --x-window X0 X1.")
+        x_window = (x_bow, x1)
+    if y_window is None:
+        hb = 0.0
+        if ref.get("waterline") is not None:
+            hb = float(np.nanmax(ref["waterline"][1]))
+        else:
+            xs = (sim["x"] >= x_bow) & (sim["x"] <= x_bow + L)
+            dry = ~np.isfinite(sim["eta"][:, xs])
+            if dry.any():
+                hb = float(np.abs(sim["y"][dry.any(axis=1)]).max())
+        y0 = max(0.1 * L, 1.5 * hb)
+        lam_c = 2.0 / 3.0 * transverse_wavelength_theory(fn, L)  # the cusp wavelength (2/3) lambda_T
+        y1 = min(0.9 * min(np.abs(sim["y"]).max(), np.abs(ref["y"]).max()),
+                 (x_window[1] - x_bow - 0.5 * lam_c) * _m.tan(_m.radians(KELVIN_ANGLE_DEG)))
+        if not y1 > y0:
+            raise ReferenceError(f"the default |y| window {y0:.3g}..{y1:.3g} m is empty (x window "
+                                 f"{x_window[0]:g}..{x_window[1]:g} m too short for the diverging waves to cross a cut "
+                                 "away from the hull). Fix: give --y-window Y0 Y1 and --x-window X0 X1.")
+        y_window = (y0, y1)
+    return tuple(float(v) for v in x_window), tuple(float(v) for v in y_window), steady
+
+
+def compare_wave_pattern(sim_nc, ref_nc, fn, out_dir, case, x_window=None, y_window=None, length=None,
+                         gravity=None, upstream_margin=None, targets=None):
+    """A time-mean elevation map against the thin-ship (Michell/Kelvin) map, both analysed alike in the same
+    windows: Kelvin angle, transverse wavelength against 2 pi Fn^2 L, map correlation, upstream noise and the
+    contour map like the seed's Fig. 13 (:mod:`shipwave.analysis.wave_pattern`)."""
+    from shipwave.analysis import KELVIN_ANGLE_DEG
+    from shipwave.analysis import wave_pattern as wp
+    from shipwave.analysis._common import AnalysisError, resolve_scales, run_parameters
+    from shipwave.analysis.figures import pattern_halves
+
+    sim, ref = wp.read_map(sim_nc, "--sim"), wp.read_map(ref_nc, "--reference")
+    L, g, x_bow = resolve_scales(fn, length, gravity, [run_parameters(ref["attrs"]), run_parameters(sim["attrs"])],
+                                 None, f"--sim {sim_nc} / --reference {ref_nc}")
+    xw, yw, steady = _default_windows(sim, ref, fn, L, g, x_bow, x_window, y_window)
+    doc = {"kind": "wave-pattern", "case": case, "reference": str(ref_nc), "froude_number": fn, "length_m": L,
+           "gravity_m_s2": g, "bow_x_m": x_bow, "x_window_m": list(xw), "y_window_m": list(yw), "steady_region": steady,
+           "kelvin_angle_theory_deg": KELVIN_ANGLE_DEG}
+    kel, lam, up = {}, {}, {}
+    for key, m in (("sim", sim), ("ref", ref)):
+        kel[key] = wp.kelvin_angle(m["x"], m["y"], m["eta"], xw, yw, x_bow, method="front")
+        try:
+            kel[key + "_crest"] = wp.kelvin_angle(m["x"], m["y"], m["eta"], xw, yw, x_bow, method="crest")
+        except AnalysisError as exc:
+            kel[key + "_crest"] = {"angle_deg": None, "reason": str(exc)}
+        lam[key] = wp.transverse_wavelength(m["x"], m["y"], m["eta"], xw, fn, L)
+        up[key] = wp.upstream_noise(m["x"], m["y"], m["eta"], x_bow, L, upstream_margin)
+    cmp_ = wp.map_difference(sim["x"], sim["y"], sim["eta"], ref["x"], ref["y"], ref["eta"], xw, None)
+    d_angle = kel["sim"]["angle_deg"] - kel["ref"]["angle_deg"]
+    d_unc = float(np.hypot(kel["sim"]["angle_uncertainty_deg"], kel["ref"]["angle_uncertainty_deg"]))
+    r = cmp_["correlation"]
+    summary = [
+        _row("kelvin_angle_difference", d_angle, "deg", f"Kelvin angle (caustic line fit) shipwave - reference "
+             f"(+- {d_unc:.2g} deg)", targets),
+        _row("kelvin_angle_sim", kel["sim"]["angle_deg"], "deg", f"shipwave Kelvin angle +- "
+             f"{kel['sim']['angle_uncertainty_deg']:.2g} (theory {KELVIN_ANGLE_DEG:.2f} far downstream)", targets),
+        _row("kelvin_angle_reference", kel["ref"]["angle_deg"], "deg", "reference Kelvin angle +- "
+             f"{kel['ref']['angle_uncertainty_deg']:.2g}, same window and method", targets),
+        _row("transverse_wavelength_sim", lam["sim"]["relative_error"], "1",
+             f"shipwave lambda_T / (2 pi Fn^2 L) - 1 on the cut |y| = {lam['sim']['y_cut_m']:.3g} m", targets),
+        _row("transverse_wavelength_reference", lam["ref"]["relative_error"], "1",
+             f"reference lambda_T / (2 pi Fn^2 L) - 1 on the cut |y| = {lam['ref']['y_cut_m']:.3g} m", targets),
+        _row("map_decorrelation", None if r is None else 1.0 - r, "1",
+             f"1 - Pearson r of the two maps over {cmp_['n_points']} points of the x window", targets),
+        _row("map_nrms", cmp_["nrms_range"], "1", "RMS of shipwave - reference / range of the reference", targets),
+        _row("upstream_noise_sim", up["sim"]["rms_ratio"], "1",
+             f"RMS |eta| for x <= {up['sim']['x_upstream_max_m']:.3g} m / max |eta| near the bow (shipwave)", targets),
+        _row("upstream_max_sim", up["sim"]["max_ratio"], "1", "max |eta| upstream / max |eta| near the bow (shipwave)",
+             targets)]
+    fig = Path(out_dir) / "wave_pattern.png"
+    pattern_halves((sim["x"], sim["y"], sim["eta"]), (ref["x"], ref["y"], ref["eta"]), fig,
+                   f"{case}: wave elevation, Fn {fn:g} (top shipwave, bottom reference)", waterline=ref["waterline"],
+                   x_limit=steady["x_limit_m"], kelvin={"sim": kel["sim"], "ref": kel["ref"]})
+    doc.update(kelvin_angle=kel, kelvin_angle_difference_deg=d_angle, kelvin_angle_difference_uncertainty_deg=d_unc,
+               transverse_wavelength=lam, map_comparison=cmp_, upstream_noise=up, summary=summary,
+               primary="kelvin_angle_difference", figures=[fig.name])
+    return doc
