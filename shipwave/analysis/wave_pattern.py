@@ -13,8 +13,9 @@ Frame: the ship frame, bow at ``x_bow`` (0), x downstream, y transverse, metres.
 (|y| in ``y_window``, both sides), one x marks the leading edge of the diverging waves:
 
 * ``method="front"`` (default): the caustic.  The envelope :math:`A(x)` of the cut (modulus of
-  the analytic signal, Hilbert transform by FFT of the even extension of the cut minus its median)
-  rises from the quiet outer region to the first significant lobe :math:`A_1` (the first local
+  the analytic signal, Hilbert transform by FFT of the even extension of the cut minus its median,
+  then a running mean over half the cut's dominant wavelength so that noise makes no lobes) rises
+  from the quiet outer region to the first significant lobe :math:`A_1` (the first local
   maximum above half the cut's largest envelope).  Near the cusp line the field is an Airy
   function of the distance to it, :math:`A \propto |\mathrm{Ai}(-s)|`, whose first lobe
   (:math:`s = 1.019`) lies *inside* the wedge; the cusp line itself (:math:`s = 0`) is where
@@ -28,7 +29,8 @@ The points of the two sides at one |y| are averaged.  Sorted by |y|, they are sp
 wherever x jumps by more than :math:`4|\Delta y| + 3\Delta x` between neighbouring cuts (the
 leading wave of the next cut is another wave: near the hull the first diverging crest fades and
 the next takes over); the outermost run holding at least a third of the points (furthest from the
-hull, nearest the far field) is fitted.  A straight line :math:`x = a + b|y|` is fitted by least
+hull, nearest the far field) is fitted (``method="front"`` only: the first-crest line is a
+staircase of crests by nature and is fitted whole).  A straight line :math:`x = a + b|y|` is fitted by least
 squares through its points, once more after dropping points whose residual exceeds 3 scaled MADs;
 the angle is
 :math:`\alpha = \arctan(1/b)` (from the fitted apex at x = a on the track).  Its uncertainty
@@ -36,7 +38,7 @@ combines the standard error of the slope, :math:`\sigma_\alpha = \sigma_b/(1+b^2
 difference between the angles fitted on the inner and outer halves of the cuts (the curvature
 of the line: the Airy width grows like :math:`r^{1/3}`, so the amplitude-maximum ray converges
 only slowly, §3.7).  Also returned: the median ray angle :math:`\arctan(|y_k|/(x_k - x_{bow}))`
-from the bow.  On a Kelvin source's field the front line gives 19.0-19.4° in a window 0.5-3
+from the bow.  On a Kelvin source's field the front line gives 18.9-19.2° in a window 0.5-3
 transverse wavelengths from the source (tests/unit/analysis).
 
 **Transverse wavelength** (:func:`transverse_wavelength`), on the track: the cut nearest the
@@ -104,7 +106,7 @@ def _local_maxima(v):
 def leading_front(x, c, fraction=AIRY_CAUSTIC_FRACTION):
     """x where the envelope first rises to ``fraction`` of its first significant lobe (None if the
     front is not inside the cut: no lobe, or no quiet sample before it)."""
-    env = envelope(c)
+    env = _smooth(envelope(c), 0.5 * _dominant_wavelength(x, c) / float(np.median(np.diff(x))))
     peaks = _local_maxima(env)
     peaks = peaks[env[peaks] >= SIGNIFICANT_FRACTION * env.max()]
     if not peaks.size:
@@ -116,6 +118,23 @@ def leading_front(x, c, fraction=AIRY_CAUSTIC_FRACTION):
         return None
     i = below[-1]
     return float(x[i] + (level - env[i]) / (env[i + 1] - env[i]) * (x[i + 1] - x[i]))
+
+
+def _dominant_wavelength(x, c):
+    """2 pi / the wavenumber of the peak of the (Hann-windowed, zero-padded) spectrum of a cut."""
+    n = c.size
+    spec = np.abs(np.fft.rfft((c - np.mean(c)) * np.hanning(n), 4 * n))
+    f = np.fft.rfftfreq(4 * n, float(np.median(np.diff(x))))
+    return 1.0 / f[1 + int(np.argmax(spec[1:]))]
+
+
+def _smooth(v, width):
+    """Running mean over ``width`` samples (odd, at least 1; ends reflected)."""
+    n = max(1, int(round(width)) | 1)
+    if n == 1 or v.size < n:
+        return v
+    pad = np.pad(v, n // 2, mode="reflect")
+    return np.convolve(pad, np.ones(n) / n, mode="valid")
 
 
 def first_crest(x, c, fraction=SIGNIFICANT_FRACTION):
@@ -181,7 +200,7 @@ def kelvin_angle(x, y, eta, x_window, y_window, x_bow=0.0, method="front", min_c
             continue
         xf = pick(xs, cs)
         if xf is not None:
-            pts.append((abs(y[j]), xf))
+            pts.append((round(abs(float(y[j])), 9), xf))  # rounded: the +-y rows of a grid differ by round-off
     base = {"method": method, "x_window_m": [float(v) for v in x_window], "y_window_m": [float(v) for v in y_window]}
     if len(pts) < min_cuts:
         raise AnalysisError(f"Kelvin angle ({method}): a leading wave was found on {len(pts)} cuts of the window "
@@ -191,8 +210,12 @@ def kelvin_angle(x, y, eta, x_window, y_window, x_bow=0.0, method="front", min_c
     p = np.asarray(pts)
     yu = np.unique(p[:, 0])
     p = np.array([(v, p[p[:, 0] == v, 1].mean()) for v in yu])  # the two sides of one |y| averaged
-    segments = _segments(p[:, 0], p[:, 1], 4.0, 3.0 * float(np.median(np.diff(x))))
-    seg = _choose_segment(segments, min_cuts)
+    if method == "front":
+        segments = _segments(p[:, 0], p[:, 1], 4.0, 3.0 * float(np.median(np.diff(x))))
+        seg = _choose_segment(segments, min_cuts)
+    else:  # the first-crest line is a staircase of crests by nature: fitted whole
+        segments = [slice(0, p.shape[0])]
+        seg = segments[0]
     yy, xx = p[seg, 0], p[seg, 1]
     if yy.size < min_cuts:
         raise AnalysisError(f"Kelvin angle ({method}): the leading wave forms no continuous line over {min_cuts} "
