@@ -6,7 +6,14 @@ closes the surface there by a mirror plane (solver.packing), so the particles up
 too.  Otherwise the particles within one support of the top of their block stay where they are: a
 particle there would feel the surface's missing neighbours as a mismatch and be pushed out of the
 water by the background pressure.
+
+An open channel (the ship frame) is packed at rest, before the stream's ramp starts, as the closed
+scene of its fluid: the inflow buffer does not exist yet, so the particles within one support of the
+inlet stay (their support would miss the buffer), and so does the outflow buffer's lattice (it is a
+boundary, not fluid); the channel's buffers and damping are put back unchanged afterwards.
 """
+import dataclasses
+
 import numpy as np
 
 #: movable particles lie within this many kernel supports of a body
@@ -27,6 +34,9 @@ def movable_mask(cfg, scene) -> np.ndarray:
     x = scene.fluid.x
     support = scene.kernel.support * scene.h
     near = scene.bodies.distance_below(x, REACH_SUPPORTS * support)
+    ch = getattr(scene, "channel", None)
+    if ch is not None:  # the open channel: not next to the (absent) inflow buffer, not the outflow buffer
+        near &= (x[:, 0] > ch.x_in + support) & (x[:, 0] < ch.x_out)
     if still_water_level(cfg) is not None:
         return near
     top = np.full(x.shape[0], -np.inf)
@@ -45,10 +55,21 @@ def pack_scene(scene, cfg, quiet):
     if not quiet:
         print(f"shipwave: {cfg.name}: packing {int(movable.sum())} particles next to the bodies "
               f"({cfg.packing.iterations} iterations)", flush=True)
-    scene, record = pack(scene, movable, iterations=cfg.packing.iterations, surface_level=still_water_level(cfg))
+    closed = _closed(scene)
+    closed, record = pack(closed, movable, iterations=cfg.packing.iterations, surface_level=still_water_level(cfg))
+    scene = dataclasses.replace(scene, fluid=closed.fluid)
     if not quiet:
         b, a = record["mismatch_before"], record["mismatch_after"]
         print(f"shipwave: packed in {record['wall_time_s']:.1f} s: gradient mismatch |eps h| mean {b['mean']:.2e} "
               f"-> {a['mean']:.2e}, p95 {b['p95']:.2e} -> {a['p95']:.2e}; particles moved up to "
               f"{record['max_shift_over_dx']:.3f} dx", flush=True)
     return scene, record
+
+
+def _closed(scene):
+    """The scene as a closed :class:`solver.Scene` (an open channel without its buffers; others as they are)."""
+    from solver import Scene
+
+    if getattr(scene, "channel", None) is None:
+        return scene
+    return Scene(**{f.name: getattr(scene, f.name) for f in dataclasses.fields(Scene)})

@@ -25,6 +25,7 @@ def semantic_problems(d: dict, scale: float) -> list[Problem]:
     probs += _body_problems(d)
     probs += _relaxation_problems(d)
     probs += _packing_problems(d)
+    probs += _extract_problems(d)
     if not probs:  # c0 derivation needs sane fluid blocks
         probs += _c0_problems(d)
     return probs
@@ -46,15 +47,22 @@ def _relaxation_problems(d: dict) -> list[Problem]:
     return []
 
 
+def _extract_problems(d: dict) -> list[Problem]:
+    w = d.get("extract", {}).get("mean_window")
+    t_end = d["run"]["t_end"]
+    if w is not None and not (w[0] < w[1] <= t_end * (1 + 1e-12)):
+        return [Problem(("extract", "mean_window"),
+                        f"is [{w[0]:g}, {w[1]:g}] s, which is not a window t0 < t1 <= run.t_end = {t_end:g} s",
+                        "give [t0, t1] with t0 < t1 inside the run, or null for the second half of the run")]
+    return []
+
+
 def _packing_problems(d: dict) -> list[Problem]:
     if d.get("packing") is None:
         return []
     if not d.get("bodies"):  # packing balances the wall term of the bodies' elements
         return [Problem(("packing",), "needs bodies: (a lattice is already packed next to mirror walls)",
                         "remove packing: from this scene, or add the body it should pack around")]
-    if d.get("open_boundaries") is not None:
-        return [Problem(("packing",), "is not available with open_boundaries (the inflow buffer is not packed)",
-                        "remove packing: from this scene, or the open_boundaries: section")]
     return []
 
 

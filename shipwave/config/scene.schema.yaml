@@ -343,8 +343,11 @@ properties:
       the particles up to the waterline move; otherwise those within one
       support of the top of their block stay.  Removes the first-layer pressure defect that a
       lattice cut by a curved hull leaves (docs/validation.md, Wigley section).
-      Runs before relaxation: when both are given.  Needs bodies; not available
-      with open_boundaries.  Optional; default null (no packing).
+      Runs before relaxation: when both are given.  Needs bodies.  In an open
+      channel the fluid is packed at rest before the stream's ramp (the inflow
+      buffer and the outflow buffer stay on their lattices, and so do the
+      particles within one support of the inlet).  Optional; default null (no
+      packing).
     x-fix: "give {iterations: N}, or null for no packing"
     examples: [{iterations: 60}]
     properties:
@@ -356,6 +359,44 @@ properties:
         description: "Packing iterations, 1-10000 (each moves a particle by at most 0.05 dx). Default 60."
         x-fix: "give a whole number of iterations, e.g. 60"
         examples: [60]
+  extract:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >-
+      Settings of the free-surface products of this scene (`shipwave extract`,
+      whose options override them): the time-mean window, the longitudinal
+      cuts and the grid spacing.  Not used by the solver.  Optional; default {}
+      (every key's default).
+    x-fix: "give {mean_window: [T0, T1], cuts: [Y, ...], spacing: DX}"
+    examples: [{mean_window: [7.0, 9.0], cuts: [0.1509]}]
+    properties:
+      mean_window:
+        type: [array, "null"]
+        minItems: 2
+        maxItems: 2
+        items: {type: number, minimum: 0}
+        default: null
+        description: >-
+          Time window [t0, t1] of the time-mean elevation, s, 0 <= t0 < t1 <=
+          run.t_end (a ship run: after the steady pattern has filled the region
+          compared).  Default null: the second half of the run.
+        x-fix: "give two times in seconds [t0, t1] with t0 < t1 <= run.t_end, or null"
+        examples: [[7.0, 9.0]]
+      cuts:
+        type: array
+        items: {type: number}
+        default: []
+        description: "Transverse positions y of the longitudinal wave cuts, m. Default []: one cut mid-domain."
+        x-fix: "give a list of y positions in metres, e.g. [0.1509]"
+        examples: [[0.1509]]
+      spacing:
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
+        description: "Grid spacing of the elevation maps, m, > 0. Default null: the run's dx."
+        x-fix: "give a spacing in metres, or null for the run's dx"
+        examples: [0.01]
   physics:
     type: object
     additionalProperties: false

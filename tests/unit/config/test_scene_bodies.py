@@ -104,7 +104,7 @@ def test_bad_packing_names_the_key(tmp_path, packing, key, words):
     assert f"key '{key}'" in str(err.value) and words in str(err.value), str(err.value)
 
 
-def test_packing_needs_bodies_and_no_open_boundaries(tmp_path):
+def test_packing_needs_bodies_and_works_in_an_open_channel(tmp_path):
     from pathlib import Path
 
     with pytest.raises(SceneError) as err:
@@ -112,27 +112,25 @@ def test_packing_needs_bodies_and_no_open_boundaries(tmp_path):
     assert "key 'packing'" in str(err.value) and "needs bodies" in str(err.value)
     scene = Path(__file__).resolve().parents[3] / "config" / "cases" / "open_channel.yaml"
     cube = {"name": "cube", "box": {"min": [0.3, 0.01, 0.05], "max": [0.4, 0.05, 0.1]}}
-    with pytest.raises(SceneError) as err:
-        load_scene(scene, overrides={"bodies": [cube], "packing": {"iterations": 5}})
-    msg = str(err.value)
-    assert "key 'packing'" in msg and "open_boundaries" in msg, msg
+    cfg = load_scene(scene, overrides={"bodies": [cube], "packing": {"iterations": 5}})
+    assert cfg.packing.iterations == 5 and cfg.open_boundaries is not None
 
 
 def test_a_hull_file_meshed_for_a_coarser_run_is_refused(tmp_path):
-    # elements with 0.05 m edges and a run with h = 1.33 dx = 0.0133 m: the wall terms would be wrong
+    # elements with 0.03 m edges and a run with h = 1.33 dx = 0.0133 m: the wall terms would be wrong
     # without a word; the translator refuses the file, naming the key, the sizes and the command that fixes it
     from shipwave.hull import make_body, write_elements
     from shipwave.scenes import build_scene
 
     write_elements(tmp_path / "cube.h5", make_body("box", lo=(0.05, 0.02, 0.02), hi=(0.1, 0.07, 0.07),
-                                                   element_size=0.05, submerged=True, waterline=0.2))
+                                                   element_size=0.03, submerged=True, waterline=0.2))
     cfg = load_scene(write_scene(tmp_path, _with_body({"name": "cube", "file": "cube.h5"})))
     with pytest.raises(SceneError) as err:
         build_scene(cfg)
     msg = str(err.value)
     assert "key 'bodies[0].file'" in msg and "larger than h = 0.0133 m" in msg and "--scene-scale" in msg
     fine = load_scene(write_scene(tmp_path, _with_body({"name": "cube", "file": "cube.h5"}), "coarse.yaml"),
-                      scale=4.0)  # h = 0.0532 m: the same file is fine
+                      scale=2.4)  # h = 0.0319 m: the same file is fine (and the cube is still over 2 dx long)
     assert build_scene(fine).bodies.n > 0
 
 
