@@ -15,8 +15,19 @@ from solver.boundaries import SurfaceElements
 from solver.particles import FluidParticles
 
 
+#: hull-stage hydrostatics kept per body in ``bodies.h5`` (shipwave.hull.io lists them)
+HYDROSTATICS_KEYS = ("displaced_volume", "wetted_surface", "waterplane_area", "length_wl", "beam_wl", "draft",
+                     "waterline_z")
+
+
 def body_elements(cfg):
     """SurfaceElements of every body of a scene configuration, or None if it has none."""
+    bodies = _body_dicts(cfg)
+    return None if bodies is None else SurfaceElements.from_bodies(bodies)
+
+
+def _body_dicts(cfg):
+    """Per body: ``name, centroid, area, normal, closed`` and ``hydrostatics`` (the hull stage's, or {})."""
     if not cfg.bodies:
         return None
     h = cfg.numerics.h
@@ -26,12 +37,65 @@ def body_elements(cfg):
         if b.kind == "box":
             el = SurfaceElements.box(b.param("min"), b.param("max"), size, b.name)
             bodies.append({"name": b.name, "centroid": el.centroid, "area": el.area, "normal": el.normal,
-                           "closed": True})
+                           "closed": True, "hydrostatics": {}})
             continue
         hull = _hull(cfg, j, b, size)
+        hs = {k: float(hull.attrs[k]) for k in HYDROSTATICS_KEYS
+              if k in hull.attrs and np.ndim(hull.attrs[k]) == 0 and hull.attrs.get("hydrostatics_computed", True)}
         bodies.append({"name": b.name, "centroid": hull.centroid, "area": hull.area, "normal": hull.normal,
-                       "closed": bool(hull.attrs.get("closed", True))})
-    return SurfaceElements.from_bodies(bodies)
+                       "closed": bool(hull.attrs.get("closed", True)), "hydrostatics": hs})
+    return bodies
+
+
+def write_bodies(path, cfg):
+    """The scene's bodies as the solver sees them, for the stages after the run: ``bodies.h5``.
+
+    Layout: ``/centroid (n,3)``, ``/area (n,)``, ``/normal (n,3)`` (into the fluid), ``/body (n,)`` (index
+    into the root attribute ``body_names``, JSON); root attributes ``format = "shipwave-bodies"``,
+    ``closed`` (JSON list) and, per body ``NAME``, its hull-stage hydrostatics as ``NAME.wetted_surface``
+    etc. (:data:`HYDROSTATICS_KEYS`; m, m^2, m^3; none for a box).  Written atomically; nothing for a
+    scene without bodies.  Read with :func:`read_bodies`."""
+    import json
+
+    import h5py
+
+    from solver.io import atomic_path
+
+    bodies = _body_dicts(cfg)
+    if bodies is None:
+        return None
+    el = SurfaceElements.from_bodies(bodies)
+    with atomic_path(path) as tmp:
+        with h5py.File(tmp, "w") as f:
+            f.attrs["format"] = "shipwave-bodies"
+            f.attrs["body_names"] = json.dumps(el.body_names)
+            f.attrs["closed"] = json.dumps(el.closed)
+            for b in bodies:
+                for k, v in b["hydrostatics"].items():
+                    f.attrs[f"{b['name']}.{k}"] = v
+            for k in ("centroid", "area", "normal", "body"):
+                f.create_dataset(k, data=getattr(el, k))
+    return path
+
+
+def read_bodies(path):
+    """``(SurfaceElements, {body name: hydrostatics dict})`` from a ``bodies.h5`` of :func:`write_bodies`;
+    raises ``ValueError`` naming the file when it is not one."""
+    import json
+
+    import h5py
+
+    try:
+        with h5py.File(path, "r") as f:
+            if f.attrs.get("format") != "shipwave-bodies":
+                raise ValueError(f"{path}: not a shipwave bodies file (no format = shipwave-bodies)")
+            names, closed = json.loads(f.attrs["body_names"]), json.loads(f.attrs["closed"])
+            el = SurfaceElements(f["centroid"][...], f["area"][...], f["normal"][...], f["body"][...], names, closed)
+            hs = {n: {k: float(f.attrs[f"{n}.{k}"]) for k in HYDROSTATICS_KEYS if f"{n}.{k}" in f.attrs}
+                  for n in names}
+    except (OSError, KeyError) as exc:
+        raise ValueError(f"{path}: cannot be read as a shipwave bodies file ({exc})") from None
+    return el, hs
 
 
 def _hull(cfg, j, b, size):

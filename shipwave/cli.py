@@ -103,6 +103,11 @@ def run_scene(cfg, out, quiet=False):
     if not quiet:
         print(f"shipwave: {cfg.name}: {scene.fluid.n} fluid particles, dx = {scene.dx:g} m, "
               f"h = {scene.h:g} m, c0 = {scene.eos.c0:.4g} m/s, t_end = {cfg.run.t_end:g} s -> {out}", flush=True)
+    if scene.bodies is not None and getattr(sim, "root", True):  # the elements, for extract and compare
+        from .bodies import write_bodies
+
+        Path(out).mkdir(parents=True, exist_ok=True)
+        write_bodies(Path(out) / "bodies.h5", cfg)
     probes = None
     if cfg.probes:  # in-run wave gauges and pressure sensors -> probes.csv
         from .extract.images import walls_from_scene

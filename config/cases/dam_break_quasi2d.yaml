@@ -48,7 +48,11 @@ fluid:                             # required, >= 1 block, filled on a cubic lat
 #   duration: 0.5                  #   s, > 0: every term on, u <- u exp(-dt/damping_time) after each step
 #   damping_time: null             #   s, > 0; null -> 10 h/c0; not with open_boundaries
 # packing: null                    # optional, default null: particles packed next to the bodies before t = 0
-#   iterations: 60                 #   1-10000; needs bodies, not with open_boundaries; runs before relaxation
+#   iterations: 60                 #   1-10000; needs bodies; runs before relaxation (open channel: before the ramp)
+# extract: {}                      # optional: the settings of `shipwave extract` for this scene (its options win)
+#   mean_window: null              #   [t0, t1] s of the time-mean elevation, t0 < t1 <= t_end; null: 2nd half
+#   cuts: []                       #   y [m] of the longitudinal wave cuts; []: one mid-domain
+#   spacing: null                  #   grid spacing [m] of the maps; null: dx
 physics:                           # optional section
   rho0: 1000.0                     # reference density, kg/m^3, > 0; default 1000
   gravity: [0.0, 0.0, -9.81]       # m/s^2; default [0, 0, -9.81]

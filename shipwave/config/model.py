@@ -194,6 +194,18 @@ class Packing:
 
 
 @dataclass(frozen=True)
+class ExtractSettings:
+    """Free-surface product settings of ``extract:`` (shipwave extract; None = the documented default)."""
+    mean_window: Any = None  # (t0, t1) s, or None (the second half of the run)
+    cuts: tuple = ()         # y of the longitudinal cuts [m]; () = one mid-domain
+    spacing: Any = None      # grid spacing [m], or None (dx)
+
+    def to_dict(self) -> dict:
+        return {"mean_window": None if self.mean_window is None else list(self.mean_window),
+                "cuts": list(self.cuts), "spacing": self.spacing}
+
+
+@dataclass(frozen=True)
 class SceneConfig:
     name: str
     description: str
@@ -209,6 +221,7 @@ class SceneConfig:
     open_boundaries: Any = None  # OpenBoundariesConfig or None (closed scene)
     relaxation: Any = None       # Relaxation or None (start from the lattice)
     packing: Any = None          # Packing or None (no packing)
+    extract: ExtractSettings = field(default_factory=ExtractSettings)
     scale: float = 1.0           # dx multiplier that was applied
     overrides: tuple[tuple[str, Any], ...] = field(default=(), compare=False, hash=False)
 
@@ -232,6 +245,7 @@ class SceneConfig:
             "physics": self.physics.to_dict(),
             "numerics": self.numerics.to_dict(),
             "run": self.run.to_dict(),
+            "extract": self.extract.to_dict(),
         }
         if self.open_boundaries is not None:
             out["open_boundaries"] = self.open_boundaries.to_dict()

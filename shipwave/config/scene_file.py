@@ -20,8 +20,8 @@ import yaml
 from .checks import derive_c0, scene_warnings, semantic_problems
 from .errors import Problem, SceneError, a_type_name, join_path, show
 from .limits import magnitude_problems
-from .model import (AXES, Body, Domain, FluidBlock, Probe, Numerics, OpenBoundariesConfig, Packing, Physics,
-                    Relaxation, RunSettings, SceneConfig, Wall)
+from .model import (AXES, Body, Domain, ExtractSettings, FluidBlock, Probe, Numerics, OpenBoundariesConfig,
+                    Packing, Physics, Relaxation, RunSettings, SceneConfig, Wall)
 from .schema import fill_defaults, schema_problems
 from .yaml_io import _SceneLoader, read_scene_yaml
 
@@ -237,11 +237,15 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
         snapshot_interval=float(run["t_end"] / 20.0 if snap is None else snap),
         diagnostics_interval=float(run["diagnostics_interval"]),
         progress_interval_s=float(run["progress_interval_s"]))
+    ex = d["extract"]
+    extract = ExtractSettings(
+        mean_window=None if ex["mean_window"] is None else (float(ex["mean_window"][0]), float(ex["mean_window"][1])),
+        cuts=tuple(float(y) for y in ex["cuts"]), spacing=None if ex["spacing"] is None else float(ex["spacing"]))
     return SceneConfig(name=d["name"], description=d["description"], domain=dom, walls=walls,
                        fluid=fluid, physics=physics, numerics=numerics, run=settings,
                        source=source, scale=scale, overrides=applied, bodies=bodies, probes=probes,
                        open_boundaries=open_boundaries, relaxation=relaxation,
-                       packing=packing)
+                       packing=packing, extract=extract)
 
 
 def _body(b: dict, source: Path) -> Body:

@@ -87,6 +87,11 @@ def main_args(args) -> int:
     except OSError as exc:  # a full disk: every product is written atomically, so no partial file is left
         return _bad(f"--out {out}: writing the products failed ({exc.strerror or exc}); no partial file was left. "
                     "Fix: free disk space, or give --out on a disk with room.")
+    from .resistance import wave_resistance, write_resistance
+
+    for rec in wave_resistance(run, prod.mean_window):  # ship runs: Cw of each hull from diagnostics.csv
+        paths[f"resistance_{rec['body']}"] = write_resistance(rec, run, out / f"wave_resistance_{rec['body']}.nc",
+                                                              settings)
     import numpy as np
 
     n_nan = int(np.isnan(prod.eta).sum())

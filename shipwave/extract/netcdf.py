@@ -136,4 +136,57 @@ def write_products(prod, run, out_dir, settings):
     for c in ("x", "y"):
         del ds[c].attrs["axis"]  # station coordinates, not grid axes (the checker wants axis on dimensions only)
     _write(ds, paths["probes"], ["eta"], {})
+    if prod.symmetry_y is not None:
+        paths["mean_full"] = out_dir / "eta_mean_full.nc"
+        yf, ef = mirrored(prod.y, prod.eta_mean, prod.symmetry_y)
+        ds = _grid_dataset([0.5 * (t0 + t1)], prod.x, yf, ef[None], "time-mean free-surface elevation",
+                           global_attrs(run, "Time-mean free-surface elevation, full width",
+                                        {**settings, "n_snapshots": prod.n_mean,
+                                         "mirrored_across_y_m": prod.symmetry_y}))
+        ds["eta"].attrs["cell_methods"] = "time: mean"
+        ds["eta"].attrs["comment"] += (f"; the simulated half y >= {prod.symmetry_y:g} m mirrored across the "
+                                       "centre plane (a symmetry plane of the scene)")
+        ds["time"].attrs["bounds"] = "time_bnds"
+        ds["time_bnds"] = (("time", "nv"), np.array([[t0, t1]], dtype=np.float64))
+        _write(ds, paths["mean_full"], ["eta"], {})
+    if prod.profiles:
+        paths["hull"] = out_dir / "eta_hull.nc"
+        _write_profiles(prod, run, paths["hull"], settings)
     return paths
+
+
+def mirrored(y, field, y0):
+    """``(y_full, field_full)``: a field (..., y, x) on cells y > y0 completed by its mirror image across y = y0."""
+    y = np.asarray(y, dtype=np.float64)
+    keep = y > y0
+    yk, fk = y[keep], np.asarray(field)[..., keep, :]
+    return np.concatenate([2.0 * y0 - yk[::-1], yk]), np.concatenate([fk[..., ::-1, :], fk], axis=-2)
+
+
+def _write_profiles(prod, run, path, settings):
+    from .surface import PROFILE_OFFSET
+
+    """``eta_hull.nc``: per body, the elevation along its waterline, eta_<body>(time, x_<body>) per snapshot
+    and its time mean eta_mean_<body>(mean_time, x_<body>) over the window (one ``mean_time`` record with
+    bounds)."""
+    import xarray as xr
+
+    t0, t1 = prod.mean_window
+    mt = {**_time_attrs(), "bounds": "mean_time_bnds", "long_name": "middle of the time-mean window"}
+    del mt["axis"]  # one time axis per file: the snapshots'
+    data, coords = {}, {"time": ("time", np.asarray(prod.time, dtype=np.float64), _time_attrs()),
+                        "mean_time": ("mean_time", [0.5 * (t0 + t1)], mt)}
+    for pr in prod.profiles:
+        xn, yn = f"x_{pr.body}", f"y_waterline_{pr.body}"
+        coords[xn] = (xn, pr.x, {**_xy_attrs("X"), "long_name": f"longitudinal station on the waterline of {pr.body}"})
+        coords[yn] = (xn, pr.y, {"units": "m", "long_name": f"transverse position of the station (the waterline "
+                                 f"of {pr.body} at z = {pr.level:g} m, plus {PROFILE_OFFSET:g} dx)"})
+        attrs = _eta_attrs(f"wave elevation along the waterline of {pr.body} (hull wave profile)")
+        attrs["coordinates"] = yn
+        data[f"eta_{pr.body}"] = (("time", xn), np.asarray(pr.eta, dtype=np.float32), attrs)
+        mattrs = {**attrs, "cell_methods": "mean_time: mean",
+                  "long_name": f"time-mean wave elevation along the waterline of {pr.body}"}
+        data[f"eta_mean_{pr.body}"] = (("mean_time", xn), np.asarray(pr.eta_mean, dtype=np.float32)[None], mattrs)
+    ds = xr.Dataset(data, coords=coords, attrs=global_attrs(run, "Hull wave profile", settings))
+    ds["mean_time_bnds"] = (("mean_time", "nv"), np.array([[t0, t1]], dtype=np.float64))
+    _write(ds, path, list(data), {})

@@ -37,6 +37,23 @@ class RunData:
     scene_config: dict
     _mass_by_id: dict = None
 
+    def bodies(self):
+        """``(SurfaceElements, {name: hydrostatics})`` of the run's bodies (``bodies.h5``), or None for a
+        scene without bodies; raises :class:`RunDataError` when the scene has bodies but the file is missing
+        or unreadable (the surface next to them would be biased without their images)."""
+        if not self.scene_config.get("bodies"):
+            return None
+        from shipwave.bodies import read_bodies
+
+        path = self.path / "bodies.h5"
+        if not path.is_file():
+            raise RunDataError(f"{path}: missing, but the scene has bodies; the extraction needs their surface "
+                               "elements. Fix: re-run the case with the current 'shipwave run' (it writes bodies.h5).")
+        try:
+            return read_bodies(path)
+        except ValueError as exc:
+            raise RunDataError(f"{exc}. Fix: re-run the case with the current 'shipwave run'.") from None
+
     @property
     def name(self) -> str:
         return self.record.get("scene", {}).get("name", self.path.name)
@@ -99,5 +116,7 @@ def load_run(run_dir) -> RunData:
         raise RunDataError(f"{run_dir / 'snapshots'}: no particle snapshots. Fix: re-run the case "
                            "(run.snapshot_interval sets how many are written).")
     snaps.sort()
-    return RunData(run_dir, record, snaps, float(scene["dx"]), float(scene["h"]), float(scene["rho0"]),
-                   str(scene["kernel"]), record["scene_config"])
+    run = RunData(run_dir, record, snaps, float(scene["dx"]), float(scene["h"]), float(scene["rho0"]),
+                  str(scene["kernel"]), record["scene_config"])
+    run.bodies()  # a scene with bodies needs its bodies.h5: refuse the run now, before any product is made
+    return run
