@@ -21,6 +21,7 @@
 #
 #   --scale   D/dx   particles   memory    steps to t = 9   run time on 2 cores (measured at scale 2,
 #                                                            the others by particles x steps)
+#   4         1.5    5 k         0.01 GB   660              ~ 3 min (the default campaign's ship run)
 #   2         3      41 k        0.1 GB    1 270            ~ 25 min
 #   4/3       4.5    139 k       0.3 GB    1 900            ~ 2 h
 #   1         6      330 k       0.6 GB    2 540            ~ 6.5 h
@@ -28,9 +29,9 @@
 name: wigley_fn0316
 description: "Standard Wigley (B/L 0.1, T/L 0.0625) fixed in a uniform stream at Fn 0.316, half domain, L = g = rho0 = 1"
 
-domain:
-  min: [-0.6, 0.0, -0.3333333333333333]
-  max: [1.9, 0.5, 0.15]
+domain:                            # x: room for both buffers up to --scale 4 (the default campaign's)
+  min: [-0.8, 0.0, -0.3333333333333333]
+  max: [2.1, 0.5, 0.15]
 
 walls:
   - {axis: y, side: min}           # the centre plane: symmetry
@@ -65,3 +66,7 @@ run:
   t_end: 9.0
   snapshot_interval: 0.25
   diagnostics_interval: 0.05
+
+extract:
+  mean_window: [7.0, 9.0]
+  cuts: [0.1509, 0.2, 0.3]
