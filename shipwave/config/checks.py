@@ -49,11 +49,9 @@ def _relaxation_problems(d: dict) -> list[Problem]:
 
 def _extract_problems(d: dict) -> list[Problem]:
     w = d.get("extract", {}).get("mean_window")
-    t_end = d["run"]["t_end"]
-    if w is not None and not (w[0] < w[1] <= t_end * (1 + 1e-12)):
-        return [Problem(("extract", "mean_window"),
-                        f"is [{w[0]:g}, {w[1]:g}] s, which is not a window t0 < t1 <= run.t_end = {t_end:g} s",
-                        "give [t0, t1] with t0 < t1 inside the run, or null for the second half of the run")]
+    if w is not None and not w[0] < w[1]:
+        return [Problem(("extract", "mean_window"), f"is [{w[0]:g}, {w[1]:g}] s, which is not a window t0 < t1",
+                        "give [t0, t1] with t0 < t1, or null for the second half of the run")]
     return []
 
 
@@ -230,6 +228,12 @@ def scene_warnings(d: dict, fname: str) -> None:
             f"reference speed {ref:.4g} m/s, so density errors may exceed 1%. Consider "
             "c0: null (derived) or a larger c0.", SceneWarning, stacklevel=3)
     run = d["run"]
+    w = d.get("extract", {}).get("mean_window")
+    if w is not None and w[1] > run["t_end"] * (1 + 1e-12):  # a short trial run of a long case: extract refuses it
+        warnings.warn(
+            f"Scene file {fname}, key 'extract.mean_window': [{w[0]:.6g}, {w[1]:.6g}] s ends after t_end = "
+            f"{run['t_end']:.6g} s, so shipwave extract of this run needs --average T0 T1 inside the run.",
+            SceneWarning, stacklevel=3)
     if run["snapshot_interval"] is not None and run["snapshot_interval"] > run["t_end"]:
         warnings.warn(
             f"Scene file {fname}, key 'run.snapshot_interval': {run['snapshot_interval']:.6g} s "

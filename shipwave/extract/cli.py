@@ -76,6 +76,11 @@ def main_args(args) -> int:
         return _bad(f"--out {out}: the folder cannot be created ({exc.strerror or exc}). Fix: give an output "
                     "folder on a writable disk, e.g. --out results/extract.")
     spec = ExtractSpec(args.spacing, args.x_range, args.y_range, args.z_range, probes, list(args.cut), args.average)
+    t0, t1 = spec.resolve(run).average
+    if t0 > run.snapshots[-1][0] + 1e-12:
+        return _bad(f"{run.path}: the time-mean window [{t0:g}, {t1:g}] s (--average, or the scene's "
+                    f"extract.mean_window) starts after the last snapshot, t = {run.snapshots[-1][0]:g} s. Fix: give "
+                    "--average T0 T1 inside the run.")
     prod = extract(run, spec)
     s = prod.spec
     settings = {"spacing_m": s.spacing, "x_range_m": s.x_range, "y_range_m": s.y_range, "z_range_m": s.z_range,

@@ -145,7 +145,11 @@ def extract(run, spec: ExtractSpec, progress=None) -> SurfaceProducts:
     eta = np.stack(grids)
     t0, t1 = spec.average
     sel = (time >= t0 - 1e-12) & (time <= t1 + 1e-12)
-    if not sel.any():  # a window between two snapshots: take the nearest one
+    if not sel.any():
+        if t0 > time[-1] + 1e-12:
+            raise ValueError(f"the time-mean window [{t0:g}, {t1:g}] s starts after the last snapshot "
+                             f"(t = {time[-1]:g} s)")
+        # a window between two snapshots: take the nearest one
         sel = np.abs(time - 0.5 * (t0 + t1)) == np.abs(time - 0.5 * (t0 + t1)).min()
     with np.errstate(invalid="ignore"), _quiet_nanmean():
         mean = np.nanmean(eta[sel], axis=0)
