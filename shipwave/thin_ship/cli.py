@@ -2,6 +2,7 @@
 
     shipwave reference --hull wigley [--beam B --draft T] --fn FN --out FILE.nc
     shipwave reference --hull HULL.h5 [--bow-x X] --fn FN --out FILE.nc
+    shipwave reference --scene SHIP_SCENE.yaml [--scene-scale S] --out FILE.nc   (hull, Fn, g, dx, grid from it)
         [--length L] [--gravity g] [--x-range X0 X1] [--y-range Y0 Y1] [--spacing S]
         [--lambda-min LM | --dx DX] [--t-max T] [--profile-epsilon E] [--profile-spacing D]
 
@@ -38,14 +39,18 @@ def add_parser(sub):
     p = sub.add_parser("reference", help="thin-ship reference: Michell Cw, Kelvin free-wave field, hull profile (NetCDF)",
                        description="Linear thin-ship theory (Michell 1898, Havelock, Tuck 1989) for a Wigley hull or a "
                                    "hull file of 'shipwave hull', in the scene frame (bow at x = 0, x downstream).")
-    p.add_argument("--hull", required=True, help="'wigley' or a hull file written by 'shipwave hull --out FILE.h5'")
-    p.add_argument("--fn", type=float, required=True, help="Froude number U/sqrt(g L) (> 0)")
+    p.add_argument("--hull", default=None, help="'wigley' or a hull file written by 'shipwave hull --out FILE.h5'")
+    p.add_argument("--fn", type=float, default=None, help="Froude number U/sqrt(g L) (> 0)")
+    p.add_argument("--scene", default=None,
+                   help="a ship scene file: its hull (a Wigley body), Fn, g, dx (the band limit) and fluid region "
+                        "(the grid) are the defaults of the options above (the options win)")
+    p.add_argument("--scene-scale", type=float, default=1.0, help="the --scale of the SPH run of --scene (default 1)")
     p.add_argument("--out", required=True, help="output NetCDF file, e.g. results/reference/wigley_fn0.35.nc")
     p.add_argument("--beam", type=float, default=None, help="Wigley beam B [m] (default 0.1 L)")
     p.add_argument("--draft", type=float, default=None, help="Wigley draft T [m] (default 0.0625 L)")
     p.add_argument("--length", type=float, default=None,
                    help="ship length L [m] (Wigley only; default 1; a hull file's L is its wetted length)")
-    p.add_argument("--gravity", type=float, default=1.0, help="g [m/s^2] (default 1: non-dimensional)")
+    p.add_argument("--gravity", type=float, default=None, help="g [m/s^2] (default 1: non-dimensional)")
     p.add_argument("--bow-x", type=float, default=None,
                    help="hull file: x of the bow in the file's frame [m] (default: the foremost wetted point; "
                         "'shipwave hull --wigley' puts midship at 0, so its bow is at -L/2)")
@@ -128,6 +133,39 @@ def _settings(args, hull):
         raise _Bad(f"--out {out}: is a folder. Fix: give a file name, e.g. {out / 'reference.nc'}.")
 
 
+def _from_scene(args):
+    """Fill the options not given from a ship scene (``--scene``): the first Wigley body (its bow at x = 0 of the
+    scene frame), Fn = U/sqrt(g L) of the inflow, g, the SPH dx at ``--scene-scale`` and the fluid region
+    (x from the inlet to the outlet, y mirrored to the full width, the spacing of the scene's maps)."""
+    from shipwave.config import SceneError, load_scene
+
+    try:
+        cfg = load_scene(args.scene, scale=args.scene_scale)
+    except SceneError as exc:
+        raise _Bad(f"--scene: {exc}") from None
+    wig = [b for b in cfg.bodies if b.kind == "wigley"]
+    if not wig or cfg.open_boundaries is None:
+        raise _Bad(f"--scene {args.scene}: not a ship scene (a Wigley body in an open channel). Fix: give --hull and "
+                   "--fn instead.")
+    b = wig[0]
+    L, pos = float(b.param("length", 1.0)), b.param("position", (0.0, 0.0, 0.0))
+    if abs(pos[0] - 0.5 * L) > 1e-9 * L or abs(pos[2] - (cfg.domain.min[2] + cfg.open_boundaries.depth)) > 1e-9 * L:
+        raise _Bad(f"--scene {args.scene}: the hull {b.name} is not in the ship frame (bow at x = 0 on the still "
+                   "water). Fix: place it at position [L/2, 0, still-water level], or give --hull and --fn.")
+    g = cfg.physics.g
+    defaults = {"hull": "wigley", "length": L, "beam": float(b.param("beam", 0.186)),
+                "draft": float(b.param("draft", 0.063)), "gravity": g,
+                "fn": cfg.open_boundaries.velocity / math.sqrt(g * L), "dx": cfg.numerics.dx,
+                "x_range": (cfg.open_boundaries.inflow_position, cfg.open_boundaries.outflow_position),
+                "y_range": (-cfg.domain.max[1], cfg.domain.max[1]),
+                "spacing": cfg.extract.spacing or cfg.numerics.dx}
+    for k, v in defaults.items():
+        if getattr(args, k) is None:
+            setattr(args, k, v)
+    if args.lambda_min is not None:
+        args.dx = None
+
+
 def main_args(args) -> int:
     import numpy as np
 
@@ -137,6 +175,12 @@ def main_args(args) -> int:
     from .profile import hull_profile
 
     try:
+        if args.scene is not None:
+            _from_scene(args)
+        args.gravity = 1.0 if args.gravity is None else args.gravity
+        if args.hull is None or args.fn is None:
+            raise _Bad("--hull and --fn are needed (or --scene SCENE). Fix: e.g. --hull wigley --fn 0.316, or "
+                       "--scene config/cases/wigley_fn0.316.yaml.")
         hull = _hull(args)
         _settings(args, hull)
     except _Bad as exc:
