@@ -28,14 +28,18 @@ class ExtractSpec:
     average: tuple = None  # (t0, t1)
 
     def resolve(self, run) -> "ExtractSpec":
-        """Fill the defaults: the scene's ``extract:`` settings, else grid spacing dx over the domain,
-        mid-domain probe and cut, the march over the domain height, the mean over the second half of the run."""
+        """Fill the defaults: the scene's ``extract:`` settings, else grid spacing dx over the domain (an open
+        channel: from the inlet to the outlet), mid-domain probe and cut, the march over the domain height, the
+        mean over the second half of the run."""
         lo, hi = run.scene_config["domain"]["min"], run.scene_config["domain"]["max"]
         scene = run.scene_config.get("extract") or {}
+        ob = run.scene_config.get("open_boundaries")
         t_last = run.snapshots[-1][0]
+        # an open channel: the fluid between the inlet and the outlet (the buffers are boundary, not flow)
+        x_default = (ob["inflow"]["position"], ob["outflow"]["position"]) if ob else (lo[0], hi[0])
         return ExtractSpec(
             spacing=self.spacing or scene.get("spacing") or run.dx,
-            x_range=tuple(self.x_range or (lo[0], hi[0])),
+            x_range=tuple(self.x_range or x_default),
             y_range=tuple(self.y_range or (lo[1], hi[1])),
             z_range=tuple(self.z_range or (lo[2], hi[2])),
             probes=list(self.probes) or [("centre", 0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]))],

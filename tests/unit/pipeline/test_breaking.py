@@ -74,9 +74,10 @@ def _write_run(run, t_end=5.75, flux_in=100.0, flux_out=97.0):
         v = np.zeros_like(x)
         v[:, 0] = 6.264
         with h5py.File(run / "snapshots" / f"particles_{k:08d}.h5", "w") as f:
-            f.attrs["time"], f.attrs["step"] = ts, k
+            f.attrs["time"], f.attrs["step"], f.attrs["n_particles"] = ts, k, x.shape[0]
             f["position"], f["velocity"] = x, v
-            f["kind"] = np.zeros(x.shape[0], dtype=np.int8)
+            f["density"], f["pressure"] = np.full(x.shape[0], 1000.0), np.zeros(x.shape[0])
+            f["id"], f["kind"] = np.arange(x.shape[0]), np.zeros(x.shape[0], dtype=np.int8)
     return rec
 
 
