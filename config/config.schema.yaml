@@ -84,13 +84,15 @@ properties:
             required: [kind]
             additionalProperties: false
             properties:
-              kind: {enum: [front, hydrostatic, series, cut, field, jet]}
+              kind: {enum: [front, hydrostatic, series, cut, field, jet, hull-profile, resistance, wave-pattern]}
+              fn: {type: number, exclusiveMinimum: 0, description: "hull-profile/resistance/wave-pattern: Froude number U/sqrt(g L)"}
+              body: {type: string, description: "hull-profile/resistance: the body (default hull)"}
               column_width: {type: number, exclusiveMinimum: 0, description: "front: column width a [m]"}
               z_max: {type: number, description: "front: ignore Z_exp above this"}
               depth: {type: number, exclusiveMinimum: 0, description: "hydrostatic: still-water depth H [m]"}
               sim: {enum: [probes, eta_probes], description: "series: probes.csv of the run or eta_probes.nc"}
               mapping: {type: string, description: "series: column mapping file (config/reference/*.yaml)"}
-              reference: {type: string, description: "cut/field: reference file"}
+              reference: {type: string, description: "cut/field: reference file; hull-profile: experimental profile (default: U. Tokyo at fn)"}
               y: {type: number, description: "cut: y of the cut [m]"}
               time: {type: number, description: "cut/field: simulated time [s] (default: last)"}
               format: {enum: [csv, whitespace, csv_decimal_comma]}

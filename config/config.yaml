@@ -39,6 +39,17 @@ cases:
         # bounds of tests/verification/test_hydrostatic_tank.py
         targets: {bottom_pressure_rel_error: 0.01, surface_drift_dx: 0.5}
 
+  wigley_fn0316:       # the standard Wigley in a uniform stream at Fn 0.316 (ship frame, half domain):
+    # its hull wave profile against U. Tokyo, Cw against the SRI/U. Tokyo resistance tests and Michell,
+    # its wave pattern against the Michell/Kelvin field (contour map in the report).  Scale 4: dx = T/1.5,
+    # 5 k particles, a pipeline check, not a converged pattern (validation/ship/ holds the finer runs).
+    scene: config/cases/wigley_fn0.316.yaml
+    scales: [4]
+    compare:
+      profile: {kind: hull-profile, fn: 0.316}
+      resistance: {kind: resistance, fn: 0.316}
+      pattern: {kind: wave-pattern, fn: 0.316}
+
   break1:              # seed Table I (breaking wave on a flared channel wall), open-channel cases of issue 5
     enabled: false
     pending_reason: "open-channel case of issue 5; Table I size (4e6 particles) is a cluster run"

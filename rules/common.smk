@@ -136,7 +136,14 @@ def compare_inputs(wildcards):
     elif c["kind"] == "field":
         inp["sim"] = f"{base}/extract/eta_mean.nc"
         inp["reference"] = repo_path(c["reference"])
+    elif c["kind"] in SHIP_KINDS:  # the ship products sit beside eta_mean.nc (extract writes them with it)
+        inp["mean"] = f"{base}/extract/eta_mean.nc"
+        inp["michell"] = f"{base}/reference/michell.nc"
     return inp
+
+
+#: comparisons of a ship run (shipwave compare): the extract product each reads
+SHIP_KINDS = {"hull-profile": "eta_hull.nc", "resistance": "wave_resistance_{body}.nc", "wave-pattern": "eta_mean_full.nc"}
 
 
 def compare_args(wildcards, input):
@@ -151,6 +158,12 @@ def compare_args(wildcards, input):
         a = f"--sim {input.sim} --mapping {input.mapping} --run-json {input.record}"
     elif k == "jet":
         a = f"--run {run}" + (" --window {} {}".format(*c["window"]) if "window" in c else "")
+    elif k in SHIP_KINDS:
+        sim = str(Path(input.mean).parent / SHIP_KINDS[k].format(body=c.get("body", "hull")))
+        a = f"--sim {sim} --fn {c['fn']}"
+        a += {"hull-profile": f" --body {c.get('body', 'hull')}" + (f" --reference {repo_path(c['reference'])}"
+                                                                   if "reference" in c else ""),
+              "resistance": f" --michell {input.michell}", "wave-pattern": f" --reference {input.michell}"}[k]
     else:
         a = f"--sim {input.sim} --reference {input.reference}" + (f" --y {c['y']}" if k == "cut" else "")
         a += (f" --time {c['time']}" if "time" in c else "") + (f" --format {c['format']}" if "format" in c else "")

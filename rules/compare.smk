@@ -17,3 +17,17 @@ rule compare:
         "envs/shipwave.yaml"
     shell:
         "shipwave compare {params.args} --out {params.out} --case {wildcards.case} > {log} 2>&1"
+
+
+rule reference:
+    # the thin-ship (Michell/Kelvin) field of a ship case: hull, Fn, dx (band limit) and grid from its scene
+    input:
+        scene=scene_file,
+    output:
+        michell="results/{case}/{scale}/reference/michell.nc",
+    log:
+        "results/{case}/{scale}/logs/reference.log",
+    conda:
+        "envs/shipwave.yaml"
+    shell:
+        "shipwave reference --scene {input.scene} --scene-scale {wildcards.scale} --out {output.michell} > {log} 2>&1"

@@ -135,10 +135,57 @@ def table_I(camp):
     })
 
 
+def _hull_dims(rec):
+    """(L, T) of the run's first Wigley body, else (None, None)."""
+    for b in (rec.get("scene_config") or {}).get("bodies", []):
+        if "wigley" in b:
+            return float(b["wigley"].get("length", 1.0)), float(b["wigley"].get("draft", 0.063))
+    return None, None
+
+
+def _primary_of(camp, kind):
+    """(case, scale) -> (metric, value, unit) of the run's comparison of ``kind`` (its primary metric)."""
+    out = {}
+    for c, s, _, d in _load_compares(camp):
+        if d.get("kind") == kind:
+            row = next((r for r in d["summary"] if r["metric"] == d.get("primary")), None)
+            if row is not None:
+                out[(c.lower(), str(s))] = (row["metric"], row["value"], row["unit"])
+    return out
+
+
 def table_III(camp):
+    """Seed Table III beside ours at the scale run: N_part, D/dx, dx/L, t_f sqrt(g/L), our error (the
+    wave-pattern comparison's primary metric, the Kelvin-angle difference to the Michell field) and wall time."""
+    import math
+
+    pattern = _primary_of(camp, "wave-pattern")
+
+    def d_over_dx(rec, run):
+        L, T = _hull_dims(rec)
+        return None if T is None else T / rec["scene"]["dx"]
+
+    def dx_over_l(rec, run):
+        L, _ = _hull_dims(rec)
+        return None if L is None else rec["scene"]["dx"] / L
+
+    def t_f(rec, run):
+        L, _ = _hull_dims(rec)
+        cfg = rec.get("scene_config") or {}
+        g = math.sqrt(sum(x * x for x in cfg.get("physics", {}).get("gravity", [0, 0, -9.81])))
+        return None if L is None else cfg.get("run", {}).get("t_end") * math.sqrt(g / L)
+
+    def error(rec, run):
+        m = pattern.get((run.case.lower(), str(run.scale)))
+        return None if m is None else f"{m[0]} = {_fmt(m[1])} {m[2]}"
+
     return table_seed(camp, "table_III", {
         "N_part (ours) [10^6]": lambda rec, run: rec.get("n_particles", 0) / 1e6,
-        "dx (ours) [m]": lambda rec, run: rec.get("scene", {}).get("dx"),
+        "D/dx (ours)": d_over_dx,
+        "dx/L (ours)": dx_over_l,
+        "t_f sqrt(g/L) (ours)": t_f,
+        "error (ours)": error,
+        "wall time (ours) [s]": lambda rec, run: run.wall_s()[0],
     })
 
 

@@ -1,0 +1,32 @@
+# Seed Table III (Test4-Test7, seed §V: the Alliance-ratio Wigley at Fn 0.328) at a coarse scale:
+#   shipwave campaign --configfile config/campaigns/table_III.yaml
+# run (hull region packed, stream ramped) -> extract (time-mean map, hull profile, Cw) -> reference
+# (Michell/Kelvin field of the same hull, band-limited to the run's dx) -> compare (wave pattern: Kelvin
+# angle, transverse wavelength, map correlation, upstream noise; Cw) -> tables (results/report/table_III.md:
+# the seed's columns beside ours at the scale run, with our error and wall time) -> report.
+# Scale 8 (dx/L = 0.02, D/dx = 3.15) is the coarsest at which both domains are whole numbers of dx:
+# Test4 35 k particles (~10-20 min on 2 cores), Test5 133 k (~2 h; see the headers of config/cases/test4.yaml,
+# test5.yaml for the finer scales).  Test6/Test7 need the two-band multi-resolution: not run.
+solver: {threads: 2}
+cases:
+  test4:
+    scene: config/cases/test4.yaml
+    scales: [8]
+    compare:
+      pattern: {kind: wave-pattern, fn: 0.328}
+      resistance: {kind: resistance, fn: 0.328}
+  test5:
+    scene: config/cases/test5.yaml
+    scales: [8]
+    compare:
+      pattern: {kind: wave-pattern, fn: 0.328}
+      resistance: {kind: resistance, fn: 0.328}
+  test6:
+    enabled: false
+    pending_reason: "needs the two-band multi-resolution layer (not built yet)"
+    scene: config/cases/test4.yaml
+  test7:
+    enabled: false
+    pending_reason: "needs the two-band multi-resolution layer (not built yet)"
+    scene: config/cases/test4.yaml
+report: {title: "shipwave: seed Table III (Test4-Test7) at scale 8"}
