@@ -11,22 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _save(fig, path, plt):
-    from solver.io import atomic_path
-
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=110, format="png")
-    plt.close(fig)
+from shipwave.compare.plots import _plt, _save  # Agg backend, atomic PNG: one home for both
 
 
 def symmetric_levels(fields, n=21, percentile=99.5):

@@ -383,15 +383,23 @@ def transverse_wavelength(x, y, eta, x_window, fn=None, length=None):
 def interpolate_grid(x, y, f, xt, yt):
     """Bilinear interpolation of f(y, x) (increasing x, y) onto the grid (yt, xt); NaN outside or where
     any of the four neighbours is NaN."""
+    xt, yt = np.asarray(xt, float), np.asarray(yt, float)
+    px, py = np.meshgrid(xt, yt)
+    return interpolate_points(x, y, f, px.ravel(), py.ravel()).reshape(px.shape)
+
+
+def interpolate_points(x, y, f, px, py):
+    """Bilinear interpolation of f(y, x) on a regular grid at the points (px, py); NaN outside the grid or
+    where a neighbour is NaN."""
     x, y, f = np.asarray(x, float), np.asarray(y, float), np.asarray(f, float)
-    ix = np.interp(xt, x, np.arange(x.size), left=np.nan, right=np.nan)
-    iy = np.interp(yt, y, np.arange(y.size), left=np.nan, right=np.nan)
-    IX, IY = np.meshgrid(ix, iy)
-    out = np.full(IX.shape, np.nan)
-    ok = np.isfinite(IX) & np.isfinite(IY)
-    i0 = np.minimum(np.floor(IX[ok]).astype(int), max(x.size - 2, 0))
-    j0 = np.minimum(np.floor(IY[ok]).astype(int), max(y.size - 2, 0))
-    fx, fy = IX[ok] - i0, IY[ok] - j0
+    px, py = np.asarray(px, float), np.asarray(py, float)
+    ix = np.interp(px, x, np.arange(x.size), left=np.nan, right=np.nan)
+    iy = np.interp(py, y, np.arange(y.size), left=np.nan, right=np.nan)
+    out = np.full(px.shape, np.nan)
+    ok = np.isfinite(ix) & np.isfinite(iy)
+    i0 = np.minimum(np.floor(ix[ok]).astype(int), max(x.size - 2, 0))
+    j0 = np.minimum(np.floor(iy[ok]).astype(int), max(y.size - 2, 0))
+    fx, fy = ix[ok] - i0, iy[ok] - j0
     i1, j1 = np.minimum(i0 + 1, x.size - 1), np.minimum(j0 + 1, y.size - 1)
     out[ok] = ((1 - fx) * (1 - fy) * f[j0, i0] + fx * (1 - fy) * f[j0, i1]
                + (1 - fx) * fy * f[j1, i0] + fx * fy * f[j1, i1])

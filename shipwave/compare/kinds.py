@@ -139,17 +139,9 @@ def compare_cut(sim_nc, ref_path, y, out_dir, case, time=None, fmt="csv", target
 
 def _bilinear(x, y, f, px, py):
     """Bilinear interpolation of f(y, x) on a regular grid at points (px, py); NaN outside."""
-    ix = np.interp(px, x, np.arange(x.size), left=np.nan, right=np.nan)
-    iy = np.interp(py, y, np.arange(y.size), left=np.nan, right=np.nan)
-    out = np.full(px.shape, np.nan)
-    ok = np.isfinite(ix) & np.isfinite(iy)
-    i0 = np.minimum(np.floor(ix[ok]).astype(int), max(x.size - 2, 0))
-    j0 = np.minimum(np.floor(iy[ok]).astype(int), max(y.size - 2, 0))
-    fx, fy = ix[ok] - i0, iy[ok] - j0
-    i1, j1 = np.minimum(i0 + 1, x.size - 1), np.minimum(j0 + 1, y.size - 1)
-    out[ok] = ((1 - fx) * (1 - fy) * f[j0, i0] + fx * (1 - fy) * f[j0, i1]
-               + (1 - fx) * fy * f[j1, i0] + fx * fy * f[j1, i1])
-    return out
+    from shipwave.analysis.wave_pattern import interpolate_points
+
+    return interpolate_points(x, y, f, px, py)
 
 
 def compare_field(sim_nc, ref_path, out_dir, case, time=None, fmt="csv", targets=None):
