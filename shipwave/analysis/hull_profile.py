@@ -126,7 +126,8 @@ def profile_metrics(xi_sim, z_sim, xi_exp, z_exp):
 
 
 def read_sim_profile(path, body=None):
-    """``(body, x [m], eta_mean [m], attrs)`` of ``eta_hull.nc`` (variable eta_mean_<body>(x_<body>))."""
+    """``(body, x [m], eta_mean [m], attrs)`` of ``eta_hull.nc`` (variable eta_mean_<body>(mean_time, x_<body>),
+    one mean_time record; a plain eta_mean_<body>(x_<body>) is read alike)."""
     import xarray as xr
 
     try:
@@ -147,4 +148,4 @@ def read_sim_profile(path, body=None):
         if body not in bodies:
             raise AnalysisError(f"--body {body}: not in {path} (bodies: {', '.join(bodies)}). Fix: give one of them.")
         v = ds[f"eta_mean_{body}"]
-        return body, ds[v.dims[0]].values.astype(float), v.values.astype(float), dict(ds.attrs)
+        return body, ds[v.dims[-1]].values.astype(float), v.values.astype(float).reshape(-1), dict(ds.attrs)

@@ -136,3 +136,10 @@ def test_wave_resistance_coefficient(tmp_path):
         assert ds.cw_reaction.shape == t.shape
     res = subprocess.run([CHECKER, "--test=cf:1.11", str(path)], capture_output=True, text=True, timeout=120)
     assert res.returncode == 0, res.stdout[-3000:]
+
+
+def test_the_profile_reader_of_compare_reads_the_extract_layout(products):
+    from shipwave.analysis.hull_profile import read_sim_profile
+
+    body, x, eta, _ = read_sim_profile(products / "eta_hull.nc")
+    assert body == "box" and x.shape == eta.shape == (10,) and np.abs(eta - LEVEL).max() < 1e-3 * DX
