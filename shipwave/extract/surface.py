@@ -9,6 +9,7 @@ import numpy as np
 
 from solver.io import read_snapshot
 from solver.kernels import get_kernel
+from solver.open_boundaries.simulation import BUFFER
 
 from .bodies import body_images, mask_inside, waterline
 from .colour import surface_elevation
@@ -127,7 +128,9 @@ def extract(run, spec: ExtractSpec, progress=None) -> SurfaceProducts:
     times, grids, probes, cuts, over, prof = [], [], [], [], [], []
     for t, path in run.snapshots:
         snap = read_snapshot(path)
-        fluid = snap["kind"] == 0 if "kind" in snap else slice(None)
+        # the water: the fluid and an open channel's buffer particles (their lattices continue the fluid's, so
+        # the level at the inlet and the outlet is not cut short)
+        fluid = np.isin(snap["kind"], WATER_KINDS) if "kind" in snap else slice(None)
         xp = snap["position"][fluid]
         vol = run.volumes(snap)[fluid]
         if elements is not None:  # complete the support inside the bodies, then mirror all across the walls
@@ -168,6 +171,9 @@ def extract(run, spec: ExtractSpec, progress=None) -> SurfaceProducts:
                            cut_y, np.stack(cuts), (float(time[sel].min()), float(time[sel].max())), mean,
                            int(sel.sum()), np.asarray(over), spec, profiles, symmetry_plane(run.scene_config))
 
+
+#: snapshot ``kind`` codes that are water: fluid (0) and open-channel buffer particles
+WATER_KINDS = (0, BUFFER)
 
 #: hull-profile stations lie this fraction of dx off the waterline, into the fluid (on the surface itself
 #: the inside test of a point would be decided by round-off)
