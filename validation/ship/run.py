@@ -90,6 +90,8 @@ def main(argv=None):
     ap.add_argument("--run-dir", default=None, help="an existing completed run of --case at --scale")
     ap.add_argument("--threads", type=int, default=None)
     ap.add_argument("--average", type=float, nargs=2, default=None, help="time-mean window (default: the scene's)")
+    ap.add_argument("--pattern-window", type=float, nargs=4, default=None, metavar=("X0", "X1", "Y0", "Y1"),
+                    help="x and |y| window of the wave-pattern fits (default: the steady region of the run)")
     args = ap.parse_args(argv)
     from shipwave.config import load_scene
     from shipwave.extract.run_data import load_run
@@ -114,6 +116,9 @@ def main(argv=None):
                             out / "reference" / "michell.nc"],
              "wave-pattern": ["--sim", out / "extract" / "eta_mean_full.nc", "--reference",
                               out / "reference" / "michell.nc"]}
+    if args.pattern_window:
+        w = args.pattern_window
+        comps["wave-pattern"] += ["--x-window", w[0], w[1], "--y-window", w[2], w[3]]
     if any(abs(fn - f) < 1e-6 for f in PROFILE_FN) and abs(float(wig.param("beam", 0.186)) / L - 0.1) < 1e-9:
         comps["hull-profile"] = ["--sim", out / "extract" / "eta_hull.nc"]
     metrics = {"case": cfg.name, "scene": str(args.case), "scale": args.scale, "froude_number": fn,
