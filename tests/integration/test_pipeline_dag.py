@@ -1,13 +1,10 @@
 """The workflow resolves (dry runs), is lint-clean, validates its config and works with the SLURM profile."""
-import shutil
 
 import pytest
 import yaml
 
 from pipeline_helpers import REPO, TINY, planned_jobs, snakemake, write_config
 
-pytestmark = pytest.mark.skipif(shutil.which("snakemake", path=str(__import__("pipeline_helpers").BIN)) is None,
-                                reason="snakemake not installed (pip install -e '.[pipeline]')")
 
 
 def test_default_campaign_dag_resolves(tmp_path):

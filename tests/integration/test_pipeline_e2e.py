@@ -5,7 +5,6 @@ Two cases (hydrostatic tank, 125 particles; quasi-2D dam break, 50 particles) fo
 of a simulated second: seconds of solver time, most of the ~40 s is numba compilation in each process.
 """
 import json
-import shutil
 
 import pytest
 import xarray as xr
@@ -13,7 +12,6 @@ import yaml
 
 from pipeline_helpers import BIN, TINY, planned_jobs, snakemake, write_config
 
-pytestmark = pytest.mark.skipif(shutil.which("snakemake", path=str(BIN)) is None, reason="snakemake not installed")
 
 
 @pytest.fixture(scope="module")

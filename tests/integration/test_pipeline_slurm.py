@@ -7,7 +7,6 @@ on the same machine), the stub ``srun`` records its arguments and environment wi
 solver (the job then fails for want of outputs, which ``sacct`` reports, so Snakemake stops at once).
 """
 import os
-import shutil
 import signal
 import stat
 import subprocess
@@ -16,7 +15,6 @@ import pytest
 
 from pipeline_helpers import BIN, REPO, TINY, write_config
 
-pytestmark = pytest.mark.skipif(shutil.which("snakemake", path=str(BIN)) is None, reason="snakemake not installed")
 
 SBATCH = r'''#!{python}
 import os, shlex, subprocess, sys

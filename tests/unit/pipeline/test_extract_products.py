@@ -95,9 +95,9 @@ def test_provenance_and_compression(products):
 CHECKER = shutil.which("compliance-checker", path=str(Path(sys.executable).parent)) or shutil.which("compliance-checker")
 
 
-@pytest.mark.skipif(CHECKER is None, reason="compliance-checker not installed (pip install -e '.[dev]')")
 @pytest.mark.parametrize("name", ["grid", "mean", "cuts", "probes"])
 def test_cf_compliance(products, name):
+    assert CHECKER is not None, "compliance-checker is part of .[dev]: pip install -e '.[dev]'"
     res = subprocess.run([CHECKER, "--test=cf:1.11", str(products / f"eta_{name}.nc")],
                          capture_output=True, text=True, timeout=120)
     assert res.returncode == 0, res.stdout[-3000:]
