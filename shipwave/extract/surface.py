@@ -122,7 +122,7 @@ def extract(run, spec: ExtractSpec, progress=None) -> SurfaceProducts:
     reach = get_kernel(run.kernel).support * run.h
     bodies = run.bodies()
     elements = None if bodies is None else bodies[0]
-    stations = _profile_stations(run, elements, bodies[1] if bodies else {}, spec, walls)
+    stations = _profile_stations(run, elements, bodies[1] if bodies else {}, spec)
     for st in stations:
         pts = np.concatenate([pts, np.column_stack([st["x"], st["y"]])])
     times, grids, probes, cuts, over, prof = [], [], [], [], [], []
@@ -180,7 +180,7 @@ WATER_KINDS = (0, BUFFER)
 PROFILE_OFFSET = 0.1
 
 
-def _profile_stations(run, elements, hydro, spec, walls):
+def _profile_stations(run, elements, hydro, spec):
     """Per closed body crossing the still-water level: the stations of its hull wave profile, one per grid
     spacing from bow to stern on the side towards the domain's y max."""
     if elements is None:
