@@ -13,14 +13,15 @@ from pathlib import Path
 
 import h5py
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from hostile_util import BASE, base_scene, write_yaml
 from shipwave.config import SceneError, load_scene
 from shipwave.config.errors import printable
 
-FUZZ = settings(max_examples=500, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# derandomize: the same 500 examples on every run, so CI is repeatable (a new find is a test to add, not a flake)
+FUZZ = settings(max_examples=500, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 WORK = Path(tempfile.mkdtemp(prefix="shipwave-fuzz-"))
 
 # ------------------------------------------------------------------ scene loader
@@ -134,7 +135,7 @@ arrays = st.one_of(
     st.none())
 
 
-@settings(max_examples=500, deadline=None)
+@settings(max_examples=500, deadline=None, derandomize=True)
 @given(st.sampled_from(DATASETS), arrays, st.sampled_from(ATTRS + [None]), scalars)
 def test_hull_reader_refuses_damaged_datasets_or_reads_a_sane_body(name, array, attr, attr_value):
     path = WORK / "fuzz_hull_ds.h5"
@@ -156,6 +157,8 @@ def test_hull_reader_refuses_damaged_datasets_or_reads_a_sane_body(name, array, 
             elif isinstance(attr_value, int) and abs(attr_value) > 2 ** 62:
                 h.attrs[attr] = str(attr_value)
             else:
+                # h5py cannot store a string with an embedded NUL at all: no file can hold one to read back
+                assume(not (isinstance(attr_value, str) and "\x00" in attr_value))
                 h.attrs[attr] = attr_value
     el = _read(path)
     if el is not None:  # whatever was accepted is a usable body
