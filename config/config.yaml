@@ -1,5 +1,6 @@
-# The default campaign: the validation cases that exist, at coarse scales (README: 4.3 min measured
-# on 2 idle cores, install included).  Schema with every key: config/config.schema.yaml.  Paths are relative to the
+# The default campaign: the validation cases that exist, at coarse scales (`shipwave campaign` into an empty
+# results/: 4.2 min on 2 idle AVX2 cores without the install, of which the ship run 111 s; the Snakemake
+# benchmark TSVs under results/*/*/benchmarks/ hold each job's time).  Schema with every key: config/config.schema.yaml.  Paths are relative to the
 # repository root.  Each case runs once per scale (dx multiplier); `set` holds its numerics
 # overrides (changing them re-runs only that case's chain).
 solver:
@@ -69,7 +70,7 @@ cases:
   spheric_test2:       # SPHERIC Test 2 (Kleefsman 2005): 3D dam break on a box, gauges and pressures
     # Not in the default campaign: at scale 3 (dx 0.06 m, 2880 particles) the experiment's 6 s took 142 s
     # with two threads on the idle machine (592 s for 3 s with one thread under load; docs/validation.md),
-    # which would more than half again the campaign's 4.3 min.
+    # which would add more than half of the campaign's 4.2 min again.
     enabled: false
     pending_reason: "not in the default campaign (6 s at scale 3: 142 s on 2 idle cores; 3 s took 592 s on 1 thread under load); set cases.spheric_test2.enabled: true"
     scene: config/cases/spheric_test2.yaml
