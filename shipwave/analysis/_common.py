@@ -16,6 +16,18 @@ class AnalysisError(ValueError):
     """Input an analysis cannot use; the message names the file or quantity and the fix."""
 
 
+def open_netcdf(path, option, fix):
+    """The xarray dataset of a NetCDF input; a file that is missing or not NetCDF is an :class:`AnalysisError`
+    naming ``option`` and ``path``, with ``fix`` (what to give instead)."""
+    import xarray as xr
+
+    try:
+        return xr.open_dataset(path, decode_times=False)
+    except (OSError, ValueError) as exc:
+        raise AnalysisError(f"{option} {path}: not a readable NetCDF file ({str(exc).splitlines()[0][:120]}). "
+                            f"Fix: {fix}") from None
+
+
 def speed(fn, length, gravity):
     """Ship speed U = Fn sqrt(g L) [m/s]."""
     return float(fn) * math.sqrt(float(gravity) * float(length))

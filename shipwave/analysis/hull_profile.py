@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from ..compare.metrics import phase_lag
-from ._common import WIGLEY_DATA, AnalysisError, read_digitised, speed
+from ._common import WIGLEY_DATA, AnalysisError, open_netcdf, read_digitised, speed
 
 #: Froude number -> packaged profile file
 PROFILE_FILES = {0.25: "tokyoFr025.csv", 0.267: "tokyoFr0267.csv", 0.289: "tokyoFr0289.csv",
@@ -128,13 +128,7 @@ def profile_metrics(xi_sim, z_sim, xi_exp, z_exp):
 def read_sim_profile(path, body=None):
     """``(body, x [m], eta_mean [m], attrs)`` of ``eta_hull.nc`` (variable eta_mean_<body>(mean_time, x_<body>),
     one mean_time record; a plain eta_mean_<body>(x_<body>) is read alike)."""
-    import xarray as xr
-
-    try:
-        ds = xr.open_dataset(path, decode_times=False)
-    except (OSError, ValueError) as exc:
-        raise AnalysisError(f"--sim {path}: not a readable NetCDF file ({str(exc).splitlines()[0][:120]}). Fix: give "
-                            "the eta_hull.nc written by shipwave extract.") from None
+    ds = open_netcdf(path, "--sim", "give the eta_hull.nc written by shipwave extract.")
     with ds:
         bodies = sorted(v[len("eta_mean_"):] for v in ds.data_vars if v.startswith("eta_mean_"))
         if not bodies:

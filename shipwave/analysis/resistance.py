@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-from ._common import WIGLEY_DATA, AnalysisError, read_digitised
+from ._common import WIGLEY_DATA, AnalysisError, open_netcdf, read_digitised
 
 #: series name -> packaged file
 RESISTANCE_FILES = {"SRI": "wigleyDragExp1.csv", "UT1": "wigleyDragExp2.csv", "UT2": "wigleyDragExp3.csv",
@@ -65,13 +65,7 @@ def relative_difference(value, reference):
 def read_sim_resistance(path):
     """The run's Cw: ``{"cw_pressure", "cw_reaction" (window means or None), "window_s", "froude_number",
     "time", "cw_pressure_series", "cw_reaction_series"}`` from ``wave_resistance.nc``."""
-    import xarray as xr
-
-    try:
-        ds = xr.open_dataset(path, decode_times=False)
-    except (OSError, ValueError) as exc:
-        raise AnalysisError(f"--sim {path}: not a readable NetCDF file ({str(exc).splitlines()[0][:120]}). Fix: give "
-                            "the wave_resistance.nc of the run.") from None
+    ds = open_netcdf(path, "--sim", "give the wave_resistance_<body>.nc of the run (shipwave extract).")
     with ds:
         have = [v for v in ("cw_pressure", "cw_reaction", "cw_pressure_mean", "cw_reaction_mean") if v in ds]
         if not have:
@@ -108,13 +102,7 @@ def read_sim_resistance(path):
 
 def read_michell(path):
     """``(Cw, attrs)`` of a thin-ship reference file (scalar ``wave_resistance_coefficient``)."""
-    import xarray as xr
-
-    try:
-        ds = xr.open_dataset(path, decode_times=False)
-    except (OSError, ValueError) as exc:
-        raise AnalysisError(f"--michell {path}: not a readable NetCDF file ({str(exc).splitlines()[0][:120]}). Fix: "
-                            "give the file of 'shipwave reference ... --out FILE.nc'.") from None
+    ds = open_netcdf(path, "--michell", "give the file of 'shipwave reference ... --out FILE.nc'.")
     with ds:
         if "wave_resistance_coefficient" not in ds:
             raise AnalysisError(f"--michell {path}: no scalar wave_resistance_coefficient. Fix: give the file of "

@@ -66,7 +66,7 @@ import math
 
 import numpy as np
 
-from ._common import AnalysisError
+from ._common import AnalysisError, open_netcdf
 
 #: arcsin(1/3), the deep-water Kelvin half-angle [deg]
 KELVIN_ANGLE_DEG = math.degrees(math.asin(1.0 / 3.0))
@@ -456,14 +456,8 @@ def read_map(path, option="--sim"):
     """``{"x", "y", "eta" (ny, nx), "attrs", "time_bounds" (t0, t1) or None, "waterline"}`` of an
     elevation map (``eta(time, y, x)`` with one record, or ``eta(y, x)``), coordinates increasing.
     ``waterline`` = (x_hull, y_hull) when the file carries the hull's waterline (thin-ship reference)."""
-    import xarray as xr
-
-    try:
-        ds = xr.open_dataset(path, decode_times=False)
-    except (OSError, ValueError) as exc:
-        raise AnalysisError(f"{option} {path}: not a readable NetCDF file ({str(exc).splitlines()[0][:120]}). Fix: "
-                            "give eta_mean.nc / eta_mean_full.nc of shipwave extract or the file of shipwave "
-                            "reference.") from None
+    ds = open_netcdf(path, option, "give eta_mean.nc / eta_mean_full.nc of shipwave extract or the file of "
+                                   "shipwave reference.")
     with ds:
         if "eta" not in ds or not set(ds["eta"].dims) >= {"y", "x"} or ds["eta"].ndim not in (2, 3):
             raise AnalysisError(f"{option} {path}: no variable eta(time, y, x). Fix: give an elevation map of "
