@@ -407,9 +407,10 @@ properties:
       rho0:
         type: number
         exclusiveMinimum: 0
+        maximum: 1.0e+5
         default: 1000.0
-        description: "Reference density, kg/m^3, > 0. Default 1000."
-        x-fix: "give the reference density in kg/m^3"
+        description: "Reference density, kg/m^3, in (0, 1e5] (1 in non-dimensional scenes; mercury is 1.35e4). Default 1000."
+        x-fix: "give the reference density in kg/m^3 (1000 for water, 1 for a non-dimensional scene)"
         examples: [1000.0]
       gravity:
         $ref: "#/$defs/vec3"
@@ -489,16 +490,18 @@ properties:
       delta:
         type: number
         minimum: 0
+        maximum: 1
         default: 0.1
-        description: "Density diffusion coefficient delta, dimensionless, >= 0. Default 0.1."
-        x-fix: "give a non-negative coefficient; 0.1 is the usual choice"
+        description: "Density diffusion coefficient delta, dimensionless, in [0, 1]. Default 0.1 (Antuono et al. 2010 use 0.1; far above it the diffusion dominates the continuity equation)."
+        x-fix: "give a coefficient between 0 and 1; 0.1 is the usual choice"
         examples: [0.1]
       alpha:
         type: number
         minimum: 0
+        maximum: 1
         default: 0.01
-        description: "Artificial viscosity coefficient alpha, dimensionless, >= 0. Default 0.01."
-        x-fix: "give a non-negative coefficient, e.g. 0.01"
+        description: "Artificial viscosity coefficient alpha, dimensionless, in [0, 1]. Default 0.01 (the seed's; 0.05-0.1 for violent flows)."
+        x-fix: "give a coefficient between 0 and 1, e.g. 0.01"
         examples: [0.01]
       neighbour_skin:
         type: number
