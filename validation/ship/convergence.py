@@ -5,7 +5,7 @@ error would need.
 Usage (from the repository root), with the metrics.json of each resolution:
 
     python validation/ship/convergence.py results/validation/ship/wigley_fn0316_s2/metrics.json ... \
-        [--target 0.15] --out validation/ship/wigley_fn0316_convergence.json
+        [--target 0.15] --out validation/ship/metrics.json
 
 The profile error is the RMS of the SPH profile minus the U. Tokyo profile over the experiment's bow peak
 (``shipwave compare hull-profile``, metric ``nrms_profile_ut``).  With e = C (dx)^p fitted by least squares
