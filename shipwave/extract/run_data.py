@@ -36,6 +36,7 @@ class RunData:
     kernel: str
     scene_config: dict
     _mass_by_id: dict = None
+    _bodies: tuple = None
 
     def bodies(self):
         """``(SurfaceElements, {name: hydrostatics})`` of the run's bodies (``bodies.h5``), or None for a
@@ -43,6 +44,8 @@ class RunData:
         or unreadable (the surface next to them would be biased without their images)."""
         if not self.scene_config.get("bodies"):
             return None
+        if self._bodies is not None:  # read once: load_run checks it, extract and the resistance use it
+            return self._bodies
         from shipwave.bodies import read_bodies
 
         path = self.path / "bodies.h5"
@@ -50,7 +53,8 @@ class RunData:
             raise RunDataError(f"{path}: missing, but the scene has bodies; the extraction needs their surface "
                                "elements. Fix: re-run the case with the current 'shipwave run' (it writes bodies.h5).")
         try:
-            return read_bodies(path)
+            self._bodies = read_bodies(path)
+            return self._bodies
         except ValueError as exc:
             raise RunDataError(f"{exc}. Fix: re-run the case with the current 'shipwave run'.") from None
 
