@@ -28,8 +28,6 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
-#: U. Tokyo hull-profile data exist at these Froude numbers (shipwave/data/wigley)
-PROFILE_FN = (0.25, 0.267, 0.289, 0.316, 0.354, 0.408)
 
 
 def _sh(argv):
@@ -119,7 +117,9 @@ def main(argv=None):
     if args.pattern_window:
         w = args.pattern_window
         comps["wave-pattern"] += ["--x-window", w[0], w[1], "--y-window", w[2], w[3]]
-    if any(abs(fn - f) < 1e-6 for f in PROFILE_FN) and abs(float(wig.param("beam", 0.186)) / L - 0.1) < 1e-9:
+    from shipwave.analysis.hull_profile import PROFILE_FILES  # the Froude numbers with U. Tokyo profiles
+
+    if any(abs(fn - f) < 1e-6 for f in PROFILE_FILES) and abs(float(wig.param("beam", 0.186)) / L - 0.1) < 1e-9:
         comps["hull-profile"] = ["--sim", out / "extract" / "eta_hull.nc"]
     metrics = {"case": cfg.name, "scene": str(args.case), "scale": args.scale, "froude_number": fn,
                "dx": cfg.numerics.dx, "D_over_dx": T / cfg.numerics.dx, "comparisons": {}}
