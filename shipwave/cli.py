@@ -1,6 +1,8 @@
 """``shipwave`` command line: one sub-command per stage.
 
     shipwave run SCENE.yaml --out DIR [--threads N] [--scale S] [--t-end T] [--set key=value ...]
+                            [--checkpoint-interval DT]
+    shipwave run --restart DIR [--t-end T] [--threads N]   (continue from DIR's last checkpoint)
     mpiexec -n R shipwave run SCENE.yaml --out DIR --threads T   (R slabs along x, T threads each)
 
 Exit codes: 0 completed, 2 bad input (message names file and key), 3 the run
@@ -16,14 +18,18 @@ def _parser():
     p = argparse.ArgumentParser(prog="shipwave", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="command", required=True)
     r = sub.add_parser("run", help="run one scene with the delta-SPH solver")
-    r.add_argument("scene", help="scene file (YAML), e.g. config/cases/dam_break_quasi2d.yaml")
-    r.add_argument("--out", required=True, help="output folder (snapshots, diagnostics.csv, run.json)")
+    r.add_argument("scene", nargs="?", help="scene file (YAML), e.g. config/cases/dam_break_quasi2d.yaml")
+    r.add_argument("--out", help="output folder (snapshots, diagnostics.csv, run.json)")
     r.add_argument("--threads", type=int, default=None, help="numba threads (default: all cores)")
     r.add_argument("--scale", type=float, default=1.0, help="multiply dx by S for quick runs (default 1)")
     r.add_argument("--t-end", type=float, default=None, help="override run.t_end [s]")
     r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override any scene key, e.g. --set numerics.cfl=1.0 (repeatable)")
     r.add_argument("--quiet", action="store_true", help="no progress lines")
+    r.add_argument("--checkpoint-interval", type=float, default=None, metavar="DT",
+                   help="write a checkpoint every DT simulated seconds into OUT/checkpoints (the last two kept)")
+    r.add_argument("--restart", default=None, metavar="DIR",
+                   help="continue the run in DIR from its last checkpoint (with --t-end: to a new end time)")
     r.add_argument("--force", action="store_true",
                    help="start even if the estimated memory or disk need exceeds this machine's")
     r.set_defaults(func=cmd_run)
@@ -71,13 +77,23 @@ def _load(scene, scale, t_end, sets):
         raise SystemExit(2)
 
 
-def run_scene(cfg, out, quiet=False):
-    """Run a loaded scene configuration; returns the run record."""
+def run_scene(cfg, out, quiet=False, checkpoint_interval=None, resume=None):
+    """Run a loaded scene configuration; returns the run record.
+
+    ``checkpoint_interval`` [s]: write checkpoints at that simulated interval (:mod:`solver.checkpoint`);
+    ``resume``: ``(checkpoint, extra_record)`` of :func:`shipwave.restart.load_restart` -- continue
+    from the checkpoint (no packing or relaxation: its state is the packed, relaxed one)."""
+    from solver.parallel import mpi_world_size
     from solver.parallel.launch import time_loop
 
     from .config import SceneError
     from .scenes import build_scene
 
+    if (checkpoint_interval is not None or resume is not None) and mpi_world_size() > 1:
+        print(f"shipwave: {cfg.source}: checkpoints and restarts run serially only (one process, numba "
+              "threads); under mpiexec they are not written yet. Fix: run without --checkpoint-interval and "
+              "--restart under mpiexec, or run the case in one process with --threads N.", file=sys.stderr)
+        raise SystemExit(2)
     try:
         scene = build_scene(cfg)
     except SceneError as exc:  # problems only the translation can see (bodies, open boundaries)
@@ -85,11 +101,13 @@ def run_scene(cfg, out, quiet=False):
         raise SystemExit(2)
     Simulation = time_loop(scene)  # noqa: N806  (serial, open-channel or, under mpiexec, distributed)
     extra = {"scene_file": str(cfg.source), "scene_config": cfg.to_dict()}
-    if cfg.packing is not None:  # particles moved to balance the bodies' wall term (under MPI: every rank alike)
+    if resume is not None:
+        extra = resume[1]
+    elif cfg.packing is not None:  # particles moved to balance the bodies' wall term (under MPI: every rank alike)
         from .packing import pack_scene
 
         scene, extra["packing"] = pack_scene(scene, cfg, quiet)
-    if cfg.relaxation is not None:  # damped settling at rest before t = 0 (under MPI: on every rank alike)
+    if cfg.relaxation is not None and resume is None:  # damped settling at rest before t = 0 (under MPI: on every rank alike)
         scene, extra["relaxation"] = _relax(scene, cfg, quiet)
     sim = Simulation(
         scene,
@@ -103,7 +121,7 @@ def run_scene(cfg, out, quiet=False):
     if not quiet:
         print(f"shipwave: {cfg.name}: {scene.fluid.n} fluid particles, dx = {scene.dx:g} m, "
               f"h = {scene.h:g} m, c0 = {scene.eos.c0:.4g} m/s, t_end = {cfg.run.t_end:g} s -> {out}", flush=True)
-    if scene.bodies is not None and getattr(sim, "root", True):  # the elements, for extract and compare
+    if scene.bodies is not None and getattr(sim, "root", True) and resume is None:  # the elements, for extract
         from .bodies import write_bodies
 
         Path(out).mkdir(parents=True, exist_ok=True)
@@ -115,6 +133,15 @@ def run_scene(cfg, out, quiet=False):
 
         probes = ProbeRecorder(cfg.probes, Path(out) / "probes.csv", walls_from_scene(cfg.to_dict()), scene.dx)
         sim.add_callback(probes, cfg.run.diagnostics_interval)
+    if checkpoint_interval is not None:
+        from .restart import run_info
+
+        sim.enable_checkpoints(checkpoint_interval, run_info(cfg))
+    if resume is not None:
+        sim.resume_from(resume[0])
+        if not quiet:
+            print(f"shipwave: {cfg.name}: continuing from the checkpoint at t = {sim.time:g} s (step {sim.step})",
+                  flush=True)
     rec = sim.run()
     if probes is not None and getattr(sim, "root", True):  # under mpiexec only rank 0 holds the samples
         probes.finish()
@@ -174,14 +201,45 @@ def cmd_run(args):
     return _cmd_run(args)
 
 
+def _usage_error(text):
+    print(f"shipwave run: {text}", file=sys.stderr)
+    raise SystemExit(2)
+
+
 def _cmd_run(args):
     _set_threads(args.threads)
-    _check_out(args.out)
-    cfg = _load(args.scene, args.scale, args.t_end, args.set)
+    dt_ck = args.checkpoint_interval
+    if dt_ck is not None and not (dt_ck > 0 and dt_ck < float("inf")):
+        _usage_error(f"--checkpoint-interval {dt_ck:g} is not a time: give simulated seconds > 0, e.g. "
+                     "--checkpoint-interval 0.5.")
     from .config.budget import enforce_budget  # --out writable; memory and disk (exit 2 unless --force)
 
+    if args.restart is not None:
+        if args.scene is not None or args.set or args.scale != 1.0 or args.out not in (None, args.restart):
+            _usage_error("--restart DIR continues the run in DIR with its own scene, scale and overrides: "
+                         "give no SCENE, --scale, --set or other --out (only --t-end, --threads, "
+                         "--checkpoint-interval, --quiet).")
+        from .config import SceneError
+        from .restart import load_restart
+
+        try:
+            cfg, checkpoint, extra = load_restart(args.restart, args.t_end,
+                                                  warn=lambda m: print(m, file=sys.stderr, flush=True))
+        except SceneError as exc:
+            print(f"shipwave: {exc}", file=sys.stderr)
+            raise SystemExit(2)
+        if dt_ck is None:
+            dt_ck = checkpoint[3]["checkpoint_interval"]
+        enforce_budget(cfg, args.restart, force=args.force)
+        rec = run_scene(cfg, args.restart, quiet=args.quiet, checkpoint_interval=dt_ck, resume=(checkpoint, extra))
+        return _report(rec, args.restart)
+    if args.scene is None or args.out is None:
+        _usage_error("give a scene file and an output folder (shipwave run SCENE.yaml --out DIR), or "
+                     "--restart DIR to continue a run.")
+    _check_out(args.out)
+    cfg = _load(args.scene, args.scale, args.t_end, args.set)
     enforce_budget(cfg, args.out, force=args.force)
-    rec = run_scene(cfg, args.out, quiet=args.quiet)
+    rec = run_scene(cfg, args.out, quiet=args.quiet, checkpoint_interval=dt_ck)
     return _report(rec, args.out)
 
 

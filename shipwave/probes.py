@@ -78,6 +78,18 @@ class ProbeRecorder:
         w = np.array([kernel.value_exact(float(q), 1.0 / h) for q in r2[near]]) * V[near]
         return float(np.sum(w * p_fluid[near]) / np.sum(w)) if w.sum() > 0 else float("nan")
 
+    def checkpoint_state(self) -> dict:
+        """For a checkpoint (solver.checkpoint): the rows so far, flushed to probes.csv."""
+        if self.writer is not None:
+            self.writer.flush()
+        return {"rows": self.rows}
+
+    def resume(self, state: dict) -> None:
+        """Continue from a checkpoint: its rows, and probes.csv's first rows as the table."""
+        self.rows = [dict(r) for r in state["rows"]]
+        if self.writer is not None:
+            self.writer.resume(len(self.rows))
+
     def finish(self):
         if self.writer is not None:
             self.writer.flush()

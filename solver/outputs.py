@@ -36,6 +36,14 @@ class NullOutputs:
     def message(self, text):
         pass
 
+    def checkpoint_state(self) -> dict:
+        """Where the outputs stand, for a checkpoint (files flushed first so they hold it)."""
+        return {"last_snapshot_step": self.last_snapshot_step}
+
+    def resume(self, state: dict) -> None:
+        """Continue the outputs from a checkpoint's :meth:`checkpoint_state`."""
+        self.last_snapshot_step = state["last_snapshot_step"]
+
     def finish(self, status, error, wall_time_s):
         return _record(self.sim, status, error, wall_time_s)
 
@@ -89,6 +97,34 @@ class RunOutputs(NullOutputs):
 
     def message(self, text):
         print(text, file=sys.stderr, flush=True)
+
+    def checkpoint_state(self) -> dict:
+        self.table.flush()
+        sw = self.snapshots
+        return {**super().checkpoint_state(), "diagnostics_rows": len(self.table),
+                "snapshots": [[e.step, e.time, e.path.name] for e in sw.snapshots],
+                "layouts": {str(k): [n, [[f, str(dt), c] for f, dt, c in fields]] for k, (n, fields) in sw._layouts.items()}}
+
+    def resume(self, state: dict) -> None:
+        """The diagnostics table continues the rows the checkpoint counted (later rows dropped); the
+        snapshot index lists the snapshots up to it, and later snapshot files are removed (the
+        continued run writes them again)."""
+        import numpy as np
+
+        from .io import SnapshotEntry
+
+        super().resume(state)
+        self.table.resume(state["diagnostics_rows"])
+        sw = self.snapshots
+        sw.snapshots[:] = [SnapshotEntry(int(s), float(t), sw.snapshot_dir / name) for s, t, name in state["snapshots"]]
+        sw._layouts = {int(k): (n, [(f, np.dtype(dt), c) for f, dt, c in fields])
+                       for k, (n, fields) in state["layouts"].items()}
+        listed = {e.path.name for e in sw.snapshots}
+        last = max((e.step for e in sw.snapshots), default=-1)
+        for p in sw.snapshot_dir.glob(f"{sw.prefix}_*.h5"):
+            stem = p.stem[len(sw.prefix) + 1:]
+            if p.name not in listed and stem.isdigit() and int(stem) > last:
+                p.unlink(missing_ok=True)
 
     def finish(self, status, error, wall_time_s):
         self.table.flush()

@@ -21,6 +21,8 @@ class FluidParticles:
     m: np.ndarray
     id: np.ndarray
 
+    CHECKPOINT_STATE = ("x", "v", "rho", "m", "id")  # solver.checkpoint (a class attribute, not a field)
+
     @property
     def n(self) -> int:
         return self.x.shape[0]

@@ -32,7 +32,14 @@ class Simulation:
         Output cadence in simulated seconds (0 = every step for diagnostics).
     progress_interval_s : float
         Wall-clock seconds between console progress lines (<= 0: silent).
+
+    Checkpoints (:mod:`solver.checkpoint`): :meth:`enable_checkpoints` before :meth:`run` writes the
+    state every given simulated interval; :meth:`resume_from` before :meth:`run` continues from one.
     """
+
+    #: the mutable state of the time loop a checkpoint holds (components listed by attribute name)
+    CHECKPOINT_STATE = ("time", "step", "dt", "rebuilds", "wall_corrections", "limiter", "timers", "fluid", "rhs",
+                        "next_snapshot", "next_diagnostics", "last_diagnostics_step")
 
     def __init__(self, scene, t_end, out_dir=None, snapshot_interval=None, diagnostics_interval=0.0,
                  progress_interval_s=5.0, stream=None, extra_record=None):
@@ -57,12 +64,21 @@ class Simulation:
         self.history = []  # diagnostics rows kept in memory as well
         self.callbacks = []  # [interval_s, fn(sim), next_time]
         self._writers = None
+        self.limiter = ""  # what limited the last step (solver.timestep)
+        self.next_snapshot = 0.0  # simulated times of the next snapshot and diagnostics row [s]
+        self.next_diagnostics = 0.0
+        self.last_diagnostics_step = -1  # one row per step at most (diagnostics_interval 0: every step)
+        self.checkpointer = None
+        self.run_info = {}  # what a restart needs to rebuild the scene (the driver's; stored in each checkpoint)
+        self.wall_time_before = 0.0  # wall seconds of the run's earlier segments (a restarted run)
+        self._rebuild_next = False  # after a checkpoint: the step rebuilds as a restart from it must
+        self._resume = None
 
     # ------------------------------------------------------------------ neighbours
     def _maybe_rebuild(self, u_max: float) -> None:
         """At a step start: re-sort by cell and rebuild the table unless it stays valid for this step."""
         rhs = self.rhs
-        if rhs.table is not None and not self.rebuild_every_step:
+        if rhs.table is not None and not self.rebuild_every_step and not self._rebuild_next:
             # the table stays valid while every particle moved less than skin/2 (this step's
             # displacement estimated from the last dt; _check_stage catches an underestimate)
             if 2.0 * (rhs.max_displacement(self.fluid.x) + 1.5 * self.dt * u_max) < rhs.skin:
@@ -72,6 +88,7 @@ class Simulation:
         self.timers["sort"] += wallclock.perf_counter() - t0
         rhs.rebuild(self.fluid.x, self.fluid.v, self.fluid.rho, self.fluid.m)
         self.rebuilds += 1
+        self._rebuild_next = False
 
     def _sort_by_cell(self) -> None:
         from .neighbours import CellGrid, cell_order
@@ -118,6 +135,57 @@ class Simulation:
                 cb[1](self)
                 cb[2] = self.time + cb[0]
 
+    # ------------------------------------------------------------------ checkpoints
+    def enable_checkpoints(self, interval: float, run_info: dict = None) -> None:
+        """Write a checkpoint every ``interval`` simulated seconds into ``out_dir/checkpoints``;
+        ``run_info`` (JSON-able) is stored in each, for the driver that restarts from it."""
+        from .checkpoint import Checkpointer
+
+        if self.out_dir is None:
+            raise ValueError("checkpoints need an output folder (out_dir)")
+        self.checkpointer = Checkpointer(self.out_dir, interval)
+        self.run_info = dict(run_info or {})
+
+    def checkpoint_state(self) -> dict:
+        """The state a restart needs (:func:`solver.checkpoint.capture` of this loop), plus the
+        callbacks' next times and their own states."""
+        from .checkpoint import capture
+
+        state = capture(self)
+        state["callbacks"] = [{"next_time": cb[2], "state": cb[1].checkpoint_state()
+                               if hasattr(cb[1], "checkpoint_state") else None} for cb in self.callbacks]
+        return state
+
+    def _write_checkpoint(self, wall_s: float) -> None:
+        ck = self.checkpointer
+        outputs = self._writers.checkpoint_state()  # flushes the tables: the files hold what the checkpoint counts
+        state = self.checkpoint_state()
+        run = {**self.run_info, "outputs": outputs, "wall_time_s": self.wall_time_before + wall_s,
+               "checkpoint_interval": ck.interval}
+        ck.write(self.time, self.step, state, run)
+        self._rebuild_next = True  # the next step rebuilds (sorted) as the restarted run's first does
+
+    def resume_from(self, checkpoint) -> None:
+        """Continue from ``checkpoint`` = ``(time, step, state, run)`` of
+        :func:`solver.checkpoint.read_checkpoint`: this loop's state and its callbacks' are set now,
+        the outputs' positions when :meth:`run` opens them.  The scene must be the one it was taken from."""
+        from .checkpoint import restore
+
+        time, _, state, run = checkpoint
+        if len(state["callbacks"]) != len(self.callbacks):
+            raise ValueError(f"the checkpoint holds {len(state['callbacks'])} callbacks, this run has "
+                             f"{len(self.callbacks)}: add the same probes before resuming")
+        restore(self, state)
+        for cb, saved in zip(self.callbacks, state["callbacks"]):
+            cb[2] = saved["next_time"]
+            if saved["state"] is not None:
+                cb[1].resume(saved["state"])
+        self.rhs.table = None  # rebuilt (sorted) at the first step, as the uninterrupted run did
+        self.wall_time_before = float(run["wall_time_s"])
+        if self.checkpointer is not None:  # the schedule continues: the next multiple of the interval
+            self.checkpointer.advance_past(time)
+        self._resume = run
+
     # ------------------------------------------------------------------ the loop
     def _make_outputs(self):
         """The run's writers (a hook: the MPI driver of solver.parallel writes on rank 0 only)."""
@@ -129,36 +197,40 @@ class Simulation:
         """Run to ``t_end``; returns the run record (also written to run.json)."""
         self._writers = self._make_outputs()
         w = self._writers
+        if self._resume is not None:
+            w.resume(self._resume["outputs"])
         w.start()
         t_wall0 = wallclock.perf_counter()
-        next_snap = 0.0
-        next_diag = 0.0
         eps = 1e-12 * max(1.0, self.t_end)
         last_good = backup = None
         status, error = "completed", None
         try:
             self._check(initial=True)
             while True:
-                if self.time >= next_diag - eps:
+                if self.time >= self.next_diagnostics - eps and self.step != self.last_diagnostics_step:
                     w.diagnostics(self._measure())
-                    next_diag = self.time + self.diagnostics_interval
-                if self.time >= next_snap - eps:
+                    self.next_diagnostics = self.time + self.diagnostics_interval
+                    self.last_diagnostics_step = self.step
+                if self.time >= self.next_snapshot - eps:
                     w.snapshot(self.step, self.time, self._fields())
-                    next_snap += self.snapshot_interval
+                    self.next_snapshot += self.snapshot_interval
                 if self.time >= self.t_end - eps:
-                    if not self.history or self.history[-1]["step"] != self.step:
+                    if self.last_diagnostics_step != self.step:
                         w.diagnostics(self._measure())  # the final state is always in the table
+                        self.last_diagnostics_step = self.step
                     if w.last_snapshot_step != self.step:
                         w.snapshot(self.step, self.time, self._fields())  # and in a snapshot
                     self._run_callbacks(eps, final=True)
                     break
                 self._run_callbacks(eps)
+                if self.checkpointer is not None and self.checkpointer.due(self.time, eps):
+                    self._write_checkpoint(wallclock.perf_counter() - t_wall0)
                 # the state before the step, kept in one reused buffer for the blow-up report
                 backup = self.fluid.copy_into(backup)
                 last_good = (self.step, self.time, backup)
-                self.advance(dt_max=min(next_snap, self.t_end) - self.time)
+                self.advance(dt_max=min(self.next_snapshot, self.t_end) - self.time)
                 self._check()
-                w.progress(wallclock.perf_counter() - t_wall0)
+                w.progress(self.wall_time_before + wallclock.perf_counter() - t_wall0)
         except BlowUpError as exc:
             status, error = "failed", str(exc)
             if last_good is not None:
@@ -170,7 +242,7 @@ class Simulation:
         except KeyboardInterrupt:
             status, error = "interrupted", "interrupted by the user (Ctrl-C)"
             w.message(error)
-        wall = wallclock.perf_counter() - t_wall0
+        wall = self.wall_time_before + wallclock.perf_counter() - t_wall0
         return w.finish(status=status, error=error, wall_time_s=wall)
 
     # ------------------------------------------------------------------ helpers

@@ -77,6 +77,8 @@ class InflowBuffer(ImposedParticles):
     z_surface : still-water level [m]; rho0, c0, g_abs: EOS and |g| for the hydrostatic state.
     """
 
+    CHECKPOINT_STATE = ("xi", "rho", "m", "id", "xi_up")  # the mutable state (solver.checkpoint)
+
     def __init__(self, x_in, n_planes, dx, y_points, z_points, z_surface, rho0, c0, g_abs, ids):
         super().__init__()
         self.x_in = float(x_in)
@@ -131,6 +133,8 @@ class InflowBuffer(ImposedParticles):
 
 class OutflowBuffer(ImposedParticles):
     """Particles between the outlet plane ``x_out`` and ``x_out + length`` [m], moving with the stream."""
+
+    CHECKPOINT_STATE = ("xi", "rho", "m", "id")  # the mutable state (solver.checkpoint)
 
     def __init__(self, x_out, length, z_surface, rho0, c0, g_abs):
         super().__init__()

@@ -69,6 +69,8 @@ class OpenBoundaries:
     """
 
     COUNTERS = ("created", "deleted", "entered", "left", "backflow")
+    #: the mutable state a checkpoint holds (solver.checkpoint); the channel, stream and zones are fixed
+    CHECKPOINT_STATE = ("time", "totals", "mass_in", "mass_out", "last_update", "ids", "inflow", "outflow")
 
     def __init__(self, channel: OpenChannel, dx, radius, skin, rho0, c0, g_abs, first_id, id_stride=1,
                  gravity=None, kernel=None, h=None):

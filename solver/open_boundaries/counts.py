@@ -25,6 +25,8 @@ class IdAllocator:
     Under MPI each rank can take ``start = first_free + rank`` and ``stride = n_ranks``
     so that ids never collide without communication."""
 
+    CHECKPOINT_STATE = ("next",)  # solver.checkpoint
+
     def __init__(self, start: int, stride: int = 1):
         if stride < 1:
             raise ValueError(f"id stride must be >= 1 (got {stride})")

@@ -15,6 +15,8 @@ UNITS = {"mass_in": "kg", "mass_out": "kg", "mass_flux_in": "kg/s", "mass_flux_o
 class FluxMeter:
     """Turns the cumulative masses of :class:`~.channel.OpenBoundaries` into per-row rates."""
 
+    CHECKPOINT_STATE = ("last",)  # solver.checkpoint
+
     def __init__(self):
         self.last = None  # (time, mass_in, mass_out)
 

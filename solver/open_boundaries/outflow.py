@@ -101,6 +101,7 @@ class FreeOutflow:
     """
 
     mode = "free"
+    CHECKPOINT_STATE = ("x0", "v", "rho", "m", "id", "t0", "orphan", "kept")  # solver.checkpoint
 
     def __init__(self, x_out, length, radius, kernel_value, h, rho0, c0, gravity):
         self.x_out = float(x_out)

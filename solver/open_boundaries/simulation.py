@@ -23,6 +23,8 @@ BUFFER = 2  #: ``kind`` code of buffer (imposed) particles in snapshots
 class OpenChannelSimulation(Simulation):
     """Advance an :class:`~.scene.OpenChannelScene` (same parameters as ``Simulation``)."""
 
+    CHECKPOINT_STATE = Simulation.CHECKPOINT_STATE + ("open", "flux", "n_damped")
+
     def __init__(self, scene, t_end, **kwargs):
         super().__init__(scene, t_end, **kwargs)
         self.open = self.rhs.open

@@ -53,6 +53,8 @@ class RightHandSide:
         Bodies of surface elements (boundary-integral walls); None compiles the plain pass 2.
     """
 
+    CHECKPOINT_STATE = ("pairs_evaluated", "timers")  # cumulative counters (solver.checkpoint)
+
     def __init__(self, kernel, h, pair_terms, body_terms, eos, constants, walls=None, skin=0.0, dx=None,
                  bodies=None):
         self.kernel = kernel
