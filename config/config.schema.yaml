@@ -60,6 +60,10 @@ properties:
               args: {type: string, description: "e.g. --ruled --ruled-length 10 (no --out, --scene, --element-size)"}
         threads: {type: integer, minimum: 1}
         mpi_tasks: {type: integer, minimum: 1}
+        checkpoint_interval:
+          type: number
+          exclusiveMinimum: 0
+          description: "simulated seconds between checkpoints (shipwave run --checkpoint-interval); a retried job resumes from the last (serial runs)"
         extract:
           type: object
           additionalProperties: false

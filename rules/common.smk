@@ -73,6 +73,12 @@ def run_sets(wildcards):
     return " ".join(sets)
 
 
+def checkpoint_option(wildcards):
+    """--checkpoint-interval of the case's `checkpoint_interval` (none: no checkpoints)."""
+    dt = case_cfg(wildcards).get("checkpoint_interval")
+    return f"--checkpoint-interval {dt!r}" if dt is not None else ""
+
+
 def case_hulls(wildcards):
     """The hull files of the case at this scale (outputs of the hull rule)."""
     return [f"results/{wildcards.case}/{wildcards.scale}/hull/{b}.h5" for b in case_cfg(wildcards).get("hulls", {})]

@@ -2,12 +2,13 @@
 # resources (override with --set-threads run=N / --set-resources run:tasks=N, or a profile);
 # NUMBA_NUM_THREADS is set explicitly because Snakemake only sets OMP_NUM_THREADS and friends.
 # `mpi_slots` (= ranks x threads) lets a local run limit concurrent MPI jobs: --resources mpi_slots=2.
-# Stale snapshots of an earlier run are removed first (the XDMF index lists only the new ones).
+# --resume: a job that is retried (a cluster job past its wall-time limit, with the profile's retries)
+# continues from the run folder's last checkpoint (a case's `checkpoint_interval`, simulated seconds);
+# a fresh start removes the snapshots and checkpoints an earlier run left there.
 
 RUN_SHELL = (
-    "rm -rf {params.out}/snapshots; "
     "NUMBA_NUM_THREADS={threads} {params.launch} shipwave run {input.scene} --out {params.out} "
-    "--scale {wildcards.scale} --threads {threads} {params.sets} --quiet > {log} 2>&1"
+    "--scale {wildcards.scale} --threads {threads} {params.sets} {params.checkpoints} --resume --quiet > {log} 2>&1"
 )
 
 
@@ -22,6 +23,7 @@ rule run:
     params:
         out=run_dir,
         sets=run_sets,
+        checkpoints=checkpoint_option,
         launch=launch,
     wildcard_constraints:
         case=_alt(PLAIN_CASES),

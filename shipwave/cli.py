@@ -30,6 +30,10 @@ def _parser():
                    help="write a checkpoint every DT simulated seconds into OUT/checkpoints (the last two kept)")
     r.add_argument("--restart", default=None, metavar="DIR",
                    help="continue the run in DIR from its last checkpoint (with --t-end: to a new end time)")
+    r.add_argument("--resume", action="store_true",
+                   help="with SCENE --out DIR (a workflow's job): continue from DIR's last checkpoint if it is "
+                        "one of this scene; otherwise start afresh, removing the snapshots and checkpoints an "
+                        "earlier run left in DIR")
     r.add_argument("--force", action="store_true",
                    help="start even if the estimated memory or disk need exceeds this machine's")
     r.set_defaults(func=cmd_run)
@@ -136,7 +140,7 @@ def run_scene(cfg, out, quiet=False, checkpoint_interval=None, resume=None):
     if checkpoint_interval is not None:
         from .restart import run_info
 
-        sim.enable_checkpoints(checkpoint_interval, run_info(cfg))
+        sim.enable_checkpoints(checkpoint_interval, run_info(cfg, extra))
     if resume is not None:
         sim.resume_from(resume[0])
         if not quiet:
@@ -215,7 +219,7 @@ def _cmd_run(args):
     from .config.budget import enforce_budget  # --out writable; memory and disk (exit 2 unless --force)
 
     if args.restart is not None:
-        if args.scene is not None or args.set or args.scale != 1.0 or args.out not in (None, args.restart):
+        if args.resume or args.scene is not None or args.set or args.scale != 1.0 or args.out not in (None, args.restart):
             _usage_error("--restart DIR continues the run in DIR with its own scene, scale and overrides: "
                          "give no SCENE, --scale, --set or other --out (only --t-end, --threads, "
                          "--checkpoint-interval, --quiet).")
@@ -239,7 +243,14 @@ def _cmd_run(args):
     _check_out(args.out)
     cfg = _load(args.scene, args.scale, args.t_end, args.set)
     enforce_budget(cfg, args.out, force=args.force)
-    rec = run_scene(cfg, args.out, quiet=args.quiet, checkpoint_interval=dt_ck)
+    resume = None
+    from solver.checkpoint import checkpoint_paths
+
+    if args.resume:
+        from .restart import resume_or_clear
+
+        resume = resume_or_clear(cfg, args.out, warn=lambda m: print(m, file=sys.stderr, flush=True))
+    rec = run_scene(cfg, args.out, quiet=args.quiet, checkpoint_interval=dt_ck, resume=resume)
     return _report(rec, args.out)
 
 

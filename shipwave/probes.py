@@ -85,10 +85,16 @@ class ProbeRecorder:
         return {"rows": self.rows}
 
     def resume(self, state: dict) -> None:
-        """Continue from a checkpoint: its rows, and probes.csv's first rows as the table."""
-        self.rows = [dict(r) for r in state["rows"]]
+        """Continue from a checkpoint: its rows (probes.csv rewritten with them)."""
+        self.rows = []
         if self.writer is not None:
-            self.writer.resume(len(self.rows))
+            self.writer.resume([])
+        for r in state["rows"]:
+            self.rows.append(dict(r))
+            if self.writer is not None:
+                self.writer.append(r)
+        if self.writer is not None:
+            self.writer.flush()
 
     def finish(self):
         if self.writer is not None:

@@ -24,17 +24,24 @@ def config_digest(cfg) -> str:
     return hashlib.sha256(json.dumps(d, sort_keys=True, default=str).encode()).hexdigest()
 
 
-def run_info(cfg) -> dict:
-    """What a checkpoint stores for :func:`load_restart` (JSON-able)."""
+#: run-record entries only the start of a run writes; a checkpoint carries them to the restarted record
+START_RECORD = ("scene_file", "packing", "relaxation", "restarts")
+
+
+def run_info(cfg, record: dict) -> dict:
+    """What a checkpoint stores for :func:`load_restart` (JSON-able): the scene as loaded and the
+    start-only entries of the run record ``record`` (they survive a deleted run.json)."""
     return {"scene": {"source": str(Path(cfg.source).resolve()), "scale": cfg.scale,
                       "overrides": {k: v for k, v in cfg.overrides}},
-            "config_digest": config_digest(cfg)}
+            "config_digest": config_digest(cfg),
+            "start_record": {k: record[k] for k in START_RECORD if k in record}}
 
 
-def load_restart(out_dir, t_end=None, warn=print):
+def load_restart(out_dir, t_end=None, warn=print, cfg=None):
     """``(cfg, checkpoint, extra_record)`` to continue the run in ``out_dir``: the newest usable
     checkpoint, the scene reloaded as the run loaded it (``t_end`` overrides ``run.t_end``), and the
-    run record's start-only entries plus the list of restarts.  Raises :class:`SceneError` naming
+    run record's start-only entries plus the list of restarts.  With ``cfg`` (``shipwave run SCENE
+    --resume``) that scene is used and must be the checkpoint's.  Raises :class:`SceneError` naming
     the file and the fix for every reason a restart cannot go on."""
     from solver.checkpoint import CheckpointError, latest_checkpoint
 
@@ -46,6 +53,12 @@ def load_restart(out_dir, t_end=None, warn=print):
         path, time, step, state, run = latest_checkpoint(out, warn=lambda m: warn(f"shipwave: warning: {m}"))
     except CheckpointError as exc:
         raise SceneError(str(exc.path), exc.problem, exc.fix, subject="Checkpoint") from None
+    if cfg is not None:
+        if config_digest(cfg) != run.get("config_digest"):
+            raise SceneError(str(path), f"is a checkpoint of another scene than {cfg.source} with these options "
+                             "(scale, --set)", f"give a new --out folder, or delete {out / 'checkpoints'} to start "
+                             "this run afresh there", subject="Checkpoint")
+        return _continue(cfg, out, path, time, step, state, run)
     scene = run.get("scene") or {}
     source = scene.get("source")
     if not source or not Path(source).is_file():
@@ -60,17 +73,34 @@ def load_restart(out_dir, t_end=None, warn=print):
                          "since, or the shipwave version fills other defaults)",
                          f"restore the scene file as it was, or re-run the case without --restart "
                          f"(the run folder {out} keeps its checkpoints)")
+    return _continue(cfg, out, path, time, step, state, run)
+
+
+def _continue(cfg, out, path, time, step, state, run):
     if not cfg.run.t_end > time * (1 + 1e-12) and not math.isclose(cfg.run.t_end, time):
         raise SceneError(str(path), f"was taken at t = {time:g} s, after the end time t_end = {cfg.run.t_end:g} s",
                          "give a later --t-end to continue the run", subject="Checkpoint")
-    extra = {"scene_file": str(cfg.source), "scene_config": cfg.to_dict()}
-    try:
-        old = json.loads((out / "run.json").read_text())
-    except (OSError, ValueError):
-        old = {}
-    extra["scene_file"] = old.get("scene_file", extra["scene_file"])  # as the run was started
-    for key in ("packing", "relaxation"):
-        if key in old:
-            extra[key] = old[key]
-    extra["restarts"] = list(old.get("restarts", [])) + [{"checkpoint": path.name, "time": time, "step": step}]
+    extra = {"scene_file": str(cfg.source), "scene_config": cfg.to_dict(), **run.get("start_record", {})}
+    extra["restarts"] = list(extra.get("restarts", [])) + [{"checkpoint": path.name, "time": time, "step": step}]
     return cfg, (time, step, state, run), extra
+
+
+def resume_or_clear(cfg, out_dir, warn=print):
+    """``shipwave run SCENE --out DIR --resume``: ``(checkpoint, extra_record)`` to continue from DIR's
+    newest usable checkpoint of this scene, or None after removing what an earlier run left in DIR
+    (its snapshots and checkpoints; the new run's snapshot index must list only its own) when DIR
+    holds none -- no checkpoint, only damaged ones, or those of another scene or options."""
+    import shutil
+
+    from solver.checkpoint import checkpoint_paths
+
+    out = Path(out_dir)
+    if checkpoint_paths(out):
+        try:
+            _, checkpoint, extra = load_restart(out, warn=warn, cfg=cfg)
+            return checkpoint, extra
+        except SceneError as exc:
+            warn(f"shipwave: starting afresh in {out}: its checkpoints cannot be continued ({exc})")
+    for sub in ("snapshots", "checkpoints"):
+        shutil.rmtree(out / sub, ignore_errors=True)
+    return None

@@ -101,20 +101,22 @@ class RunOutputs(NullOutputs):
     def checkpoint_state(self) -> dict:
         self.table.flush()
         sw = self.snapshots
-        return {**super().checkpoint_state(), "diagnostics_rows": len(self.table),
+        return {**super().checkpoint_state(), "diagnostics_rows": self.table.rows,
                 "snapshots": [[e.step, e.time, e.path.name] for e in sw.snapshots],
                 "layouts": {str(k): [n, [[f, str(dt), c] for f, dt, c in fields]] for k, (n, fields) in sw._layouts.items()}}
 
     def resume(self, state: dict) -> None:
-        """The diagnostics table continues the rows the checkpoint counted (later rows dropped); the
-        snapshot index lists the snapshots up to it, and later snapshot files are removed (the
-        continued run writes them again)."""
+        """The diagnostics table continues from the checkpoint's rows (later rows dropped; a deleted
+        diagnostics.csv, e.g. by a workflow manager after a failed job, is rewritten); the snapshot
+        index lists the snapshots up to it, and later snapshot files are removed (the continued run
+        writes them again)."""
         import numpy as np
 
         from .io import SnapshotEntry
 
         super().resume(state)
         self.table.resume(state["diagnostics_rows"])
+        self.table.flush()
         sw = self.snapshots
         sw.snapshots[:] = [SnapshotEntry(int(s), float(t), sw.snapshot_dir / name) for s, t, name in state["snapshots"]]
         sw._layouts = {int(k): (n, [(f, np.dtype(dt), c) for f, dt, c in fields])

@@ -12,12 +12,14 @@ cases:
   test4:
     scene: config/cases/test4.yaml
     scales: [8]
+    checkpoint_interval: 0.5         # simulated s: a killed or timed-out job resumes from the last one
     compare:
       pattern: {kind: wave-pattern, fn: 0.328}
       resistance: {kind: resistance, fn: 0.328}
   test5:
     scene: config/cases/test5.yaml
     scales: [8]
+    checkpoint_interval: 0.5
     compare:
       pattern: {kind: wave-pattern, fn: 0.328}
       resistance: {kind: resistance, fn: 0.328}

@@ -8,7 +8,7 @@
 executor: slurm
 jobs: 50
 latency-wait: 60
-retries: 1
+retries: 1                     # a run job past its runtime resumes from its last checkpoint (case key checkpoint_interval)
 default-resources:
   slurm_partition: "CHANGE_ME_partition"
   slurm_account: "CHANGE_ME_account"

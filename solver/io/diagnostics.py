@@ -134,23 +134,18 @@ class DiagnosticsWriter:
         lines.extend(",".join(r) for r in self._rows)
         return write_text_atomic(self.path, "\n".join(lines) + "\n")
 
-    def resume(self, n_rows: int) -> None:
-        """Take the first ``n_rows`` data rows of the file at :attr:`path` as this table's rows (a
-        restarted run continues the table its checkpoint counted; later rows are dropped).
+    @property
+    def rows(self) -> list[list[str]]:
+        """The table's rows as written (formatted cells), e.g. for a checkpoint."""
+        return [list(r) for r in self._rows]
 
-        Raises ValueError if the file is missing, has other columns or fewer rows."""
-        try:
-            with open(self.path, encoding="utf-8") as fh:
-                lines = [ln.rstrip("\r\n") for ln in fh]
-        except OSError as exc:
-            raise ValueError(f"{self.path}: cannot be read ({exc.strerror})") from None
-        lines = [ln for ln in lines if ln.strip() and not ln.lstrip().startswith("#")]
-        if not lines or lines[0].split(",") != self.columns:
-            raise ValueError(f"{self.path}: its columns are not {','.join(self.columns)}")
-        rows = [ln.split(",") for ln in lines[1:]]
-        if len(rows) < n_rows:
-            raise ValueError(f"{self.path}: holds {len(rows)} rows, the checkpoint counted {n_rows}")
-        self._rows = rows[:n_rows]
+    def resume(self, rows: list[list[str]]) -> None:
+        """Continue the table from ``rows`` (a checkpoint's :attr:`rows`); the file is rewritten
+        with them at the next :meth:`flush`, whatever it holds now (or if it was deleted)."""
+        bad = [r for r in rows if len(r) != len(self.columns)]
+        if bad:
+            raise ValueError(f"{self.path}: a resumed row has {len(bad[0])} cells for {len(self.columns)} columns")
+        self._rows = [[str(c) for c in r] for r in rows]
 
     def close(self) -> None:
         """Flush and refuse further appends; calling it again is harmless."""

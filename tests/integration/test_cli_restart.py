@@ -209,3 +209,29 @@ def test_sigkill_then_restart_loses_at_most_one_interval(dam_reference, tmp_path
     assert res.code == 0, res.stderr
     assert json.loads((out / "run.json").read_text())["restarts"][0]["step"] == newest
     _same_outputs(dam_reference, out)
+
+
+def test_resume_after_a_workflow_deleted_the_outputs(dam_reference, tmp_path, helpers):
+    """A retried cluster job: Snakemake deleted the failed job's declared outputs (run.json,
+    diagnostics.csv, particles.xdmf); ``run SCENE --out DIR --resume`` continues from the checkpoint
+    and rewrites them as the uninterrupted run's."""
+    out = tmp_path / "retried"
+    shutil.copytree(dam_reference, out)
+    for name in ("run.json", "diagnostics.csv", "particles.xdmf"):
+        (out / name).unlink()
+    res = helpers.run_cli(["run", DAM, "--out", out, *DAM_ARGS, "--resume"], out)
+    assert res.code == 0, res.stderr
+    _same_outputs(dam_reference, out)
+    assert json.loads((out / "run.json").read_text())["restarts"][0]["step"] == read_checkpoint(
+        checkpoint_paths(dam_reference)[-1])[1]
+    other = helpers.run_cli(["run", DAM, "--out", out, *DAM_ARGS, "--set", "numerics.alpha=0.05", "--resume"], out)
+    # the checkpoints of another scene are not continued: the run starts afresh, said so
+    assert other.code == 0 and "another scene" in other.stderr and "starting afresh" in other.stderr
+    assert "restarts" not in json.loads((out / "run.json").read_text())
+
+
+def test_resume_without_checkpoints_starts_the_run(tmp_path, helpers):
+    out = tmp_path / "fresh"
+    res = helpers.run_cli(["run", DAM, "--out", out, *DAM_ARGS, "--resume"], out)
+    assert res.code == 0, res.stderr
+    assert "restarts" not in json.loads((out / "run.json").read_text())

@@ -37,6 +37,17 @@ def test_solver_job_declares_threads_and_ranks(tmp_path):
     assert "--threads 2" in res.stdout and "tasks=3" in res.stdout and "mpi_slots=6" in res.stdout
 
 
+def test_solver_job_checkpoints_and_resumes(tmp_path):
+    """A case's checkpoint_interval reaches shipwave run, and every run job resumes (a retried job
+    continues from its last checkpoint, tests/integration/test_cli_restart.py)."""
+    cfg = yaml.safe_load(yaml.safe_dump(TINY))
+    cfg["cases"]["hydrostatic_tank"]["checkpoint_interval"] = 0.25
+    res = snakemake(tmp_path, "-n", "-c2", "-p", "results/hydrostatic_tank/4/run/run.json",
+                    config=write_config(tmp_path / "c.yaml", cfg))
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert "--checkpoint-interval 0.25 --resume" in res.stdout
+
+
 def test_bad_config_is_refused_with_the_key(tmp_path):
     cfg = yaml.safe_load(yaml.safe_dump(TINY))
     cfg["cases"]["hydrostatic_tank"]["scales"] = [-1]
