@@ -83,7 +83,7 @@ def main(argv=None):
     fp = make_force_pass(k.grad_factor, fuse_pairs(pairs), fuse_bodies([]))
     gp = make_gradient_pass(k.grad_factor)
     drho, acc = np.zeros(n), np.zeros((n, 3))
-    npairs, lam, fb, g2 = np.zeros(n, dtype=np.int64), np.zeros(n), np.zeros(n, dtype=np.int8), np.zeros((n, 3))
+    npairs, fb, g2 = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int8), np.zeros((n, 3))
     _exp_loop(10)
     t0 = time.perf_counter()
     _exp_loop(10**8)
@@ -100,7 +100,7 @@ def main(argv=None):
             tab = build_table(x, x, reach, previous=first)
             t2 = median_time(lambda: fp(n, x, v, rho, p, V, grad, *tab.arrays(), 1 / h, R * R, par,
                                         drho, acc, npairs), args.repeats)
-            t1 = median_time(lambda: gp(n, x, rho, V, *tab.arrays(), 1 / h, R * R, g2, lam, fb), args.repeats)
+            t1 = median_time(lambda: gp(n, x, rho, V, *tab.arrays(), 1 / h, R * R, g2, fb), args.repeats)
             P = int(npairs.sum())
             rows.append({"threads": nt, "skin": skin, "n": n, "pairs_per_particle": P / n,
                          "candidates_per_pair": tab.n_entries / P, "build_s": tb, "pass1_s": t1, "pass2_s": t2,

@@ -23,11 +23,11 @@ def demo_scene_path() -> Path:
 
 
 def run_demo(out: Path, scale: float = 1.0) -> int:
-    from .cli import _load, _report, run_scene
+    from .runner import load_case, report, run_scene
 
-    cfg = _load(demo_scene_path(), scale, None, ["run.snapshot_interval=0.0075"])
+    cfg = load_case(demo_scene_path(), scale, None, ["run.snapshot_interval=0.0075"])
     rec = run_scene(cfg, out)
-    code = _report(rec, out)
+    code = report(rec, out)
     if code != 0:
         return code
     t, xf = front_from_snapshots(out, cfg.numerics.dx)

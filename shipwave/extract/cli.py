@@ -47,9 +47,9 @@ def main_args(args) -> int:
     from .surface import ExtractSpec, extract
 
     if args.threads is not None:
-        from shipwave.cli import _set_threads
+        from shipwave.runner import set_threads
 
-        _set_threads(args.threads)
+        set_threads(args.threads)
     try:
         probes = [_probe(p) for p in args.probe]
     except ValueError as exc:

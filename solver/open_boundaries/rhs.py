@@ -53,7 +53,7 @@ class OpenRightHandSide(RightHandSide):
         self._buf_build = np.zeros((0, 3))
         self._rows = GrowingArrays({"x": ((3,), float), "v": ((3,), float), "rho": ((), float),
                                     "p": ((), float), "V": ((), float), "grad": ((3,), float)})
-        self._fluid_rows = GrowingArrays({"lam": ((), float), "fallback": ((), np.int8),
+        self._fluid_rows = GrowingArrays({"fallback": ((), np.int8),
                                           "npairs": ((), np.int64), "gamma": ((), float)})
 
     # ------------------------------------------------------------------ neighbours
@@ -83,8 +83,7 @@ class OpenRightHandSide(RightHandSide):
         r = self._rows.resize(nt)
         self.x, self.v, self.rho, self.p, self.V, self.grad = (r[k] for k in ("x", "v", "rho", "p", "V", "grad"))
         f = self._fluid_rows.resize(n)
-        self.lam, self.fallback, self.npairs, self.gamma = f["lam"], f["fallback"], f["npairs"], f["gamma"]
-        self.lam[:] = 1.0
+        self.fallback, self.npairs, self.gamma = f["fallback"], f["npairs"], f["gamma"]
         self.gamma[:] = 1.0
         self.grad[:] = 0.0
 

@@ -169,7 +169,7 @@ class DistributedRightHandSide(RightHandSide):
         if self.needs_gradient:
             if self.n_dest1:
                 self._grad_pass(self.n_dest1, self.x, self.rho, self.V, *t.arrays(), self.inv_h, r2max,
-                                self.grad, self.lam, self.fallback)
+                                self.grad, self.fallback)
             self.fallback_count = int(self.fallback[:n].sum())
             if self.halo_cells == 1:
                 h0 = self.ex.seconds

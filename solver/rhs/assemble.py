@@ -141,7 +141,6 @@ class RightHandSide:
         self.p = np.zeros(nt)
         self.V = np.zeros(nt)
         self.grad = np.zeros((nt, 3))
-        self.lam = np.ones(n)
         self.fallback = np.zeros(n, dtype=np.int8)
         self.npairs = np.zeros(n, dtype=np.int64)
         self.gamma = np.ones(n)  # wall Shepard factor (written by the wall-aware pass 2)
@@ -168,7 +167,7 @@ class RightHandSide:
         self.timers["ghosts_and_eos"] += t1 - t0
         if self.needs_gradient:
             self._grad_pass(n, self.x, self.rho, self.V, *t.arrays(), self.inv_h, r2max,
-                            self.grad, self.lam, self.fallback)
+                            self.grad, self.fallback)
             self.fallback_count = int(self.fallback.sum())
             if self.walls is not None and self.n_ghost:
                 self.walls.update_gradient(n, self.eos.c0, self.rho, self.grad)
@@ -218,7 +217,7 @@ class RightHandSide:
     def memory_bytes(self) -> int:
         """Bytes held by the particle arrays (with the positions at the last build and the wall Shepard
         factors) and the neighbour table."""
-        arrays = [self.x, self.v, self.rho, self.p, self.V, self.grad, self.lam, self.fallback, self.npairs,
+        arrays = [self.x, self.v, self.rho, self.p, self.V, self.grad, self.fallback, self.npairs,
                   self.gamma] + ([self.x_build] if self.x_build is not None else [])
         return sum(a.nbytes for a in arrays) + (self.table.nbytes() if self.table is not None else 0)
 

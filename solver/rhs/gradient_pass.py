@@ -26,7 +26,7 @@ def make_gradient_pass(grad_factor):
     """Build the pass-1 loop for a kernel's gradient factor."""
 
     @njit(parallel=True, fastmath=True)
-    def gradient_pass(n_dest, x, rho, V, nbr, nbr_start, nbr_base, nbr_part, inv_h, r2max, grad, lam, fallback):
+    def gradient_pass(n_dest, x, rho, V, nbr, nbr_start, nbr_base, nbr_part, inv_h, r2max, grad, fallback):
         for i in prange(n_dest):
             xi = x[i, 0]
             yi = x[i, 1]
@@ -57,7 +57,6 @@ def make_gradient_pass(grad_factor):
                 g1 += s * ry
                 g2 += s * rz
             lam_i = sym3_min_eigenvalue(b00, b01, b02, b11, b12, b22)
-            lam[i] = lam_i
             if lam_i < LAMBDA_MIN or n < MIN_NEIGHBOURS:
                 grad[i, 0] = 0.0
                 grad[i, 1] = 0.0
