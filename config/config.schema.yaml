@@ -63,7 +63,7 @@ properties:
         checkpoint_interval:
           type: number
           exclusiveMinimum: 0
-          description: "simulated seconds between checkpoints (shipwave run --checkpoint-interval); a retried job resumes from the last (serial runs)"
+          description: "simulated seconds between checkpoints (shipwave run --checkpoint-interval); a retried job resumes from the last"
         extract:
           type: object
           additionalProperties: false

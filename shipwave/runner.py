@@ -48,17 +48,12 @@ def run_scene(cfg, out, quiet=False, checkpoint_interval=None, resume=None):
     ``checkpoint_interval`` [s]: write checkpoints at that simulated interval (:mod:`solver.checkpoint`);
     ``resume``: ``(checkpoint, extra_record)`` of :func:`shipwave.restart.load_restart` -- continue
     from the checkpoint (no packing or relaxation: its state is the packed, relaxed one)."""
-    from solver.parallel import mpi_world_size
     from solver.parallel.launch import time_loop
 
     from .config import SceneError
     from .scenes import build_scene
 
-    if (checkpoint_interval is not None or resume is not None) and mpi_world_size() > 1:
-        print(f"shipwave: {cfg.source}: checkpoints and restarts run serially only (one process, numba "
-              "threads); under mpiexec they are not written yet. Fix: run without --checkpoint-interval and "
-              "--restart under mpiexec, or run the case in one process with --threads N.", file=sys.stderr)
-        raise SystemExit(2)
+
     try:
         scene = build_scene(cfg)
     except SceneError as exc:  # problems only the translation can see (bodies, open boundaries)

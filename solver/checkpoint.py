@@ -25,6 +25,7 @@ killed at any moment loses at most one checkpoint interval.
 """
 from __future__ import annotations
 
+import copy
 import json
 import math
 import pathlib
@@ -38,7 +39,7 @@ FORMAT = "shipwave-checkpoint"
 VERSION = 1
 KEEP = 2  #: checkpoints kept in the folder (the newest two: one may be the one being replaced)
 
-__all__ = ["CheckpointError", "capture", "restore", "write_checkpoint", "read_checkpoint", "latest_checkpoint",
+__all__ = ["CheckpointError", "capture", "restore", "merge_rank_states", "write_checkpoint", "read_checkpoint", "latest_checkpoint",
            "checkpoint_paths", "Checkpointer", "FORMAT", "VERSION", "KEEP"]
 
 
@@ -78,7 +79,11 @@ def restore(obj, state: dict) -> None:
             setattr(obj, name, np.ascontiguousarray(value))
         else:
             old = getattr(obj, name)
-            setattr(obj, name, tuple(value) if isinstance(old, tuple) and isinstance(value, list) else value)
+            if isinstance(old, tuple) and isinstance(value, list):
+                value = tuple(value)
+            elif isinstance(old, dict) and isinstance(value, dict):  # e.g. timers: keys of this driver kept
+                value = {**old, **value}
+            setattr(obj, name, value)
 
 
 def _plain(value, where):
@@ -208,7 +213,7 @@ class Checkpointer:
     def __init__(self, out_dir, interval: float, next_time: float | None = None):
         if not (interval > 0 and math.isfinite(interval)):
             raise ValueError(f"checkpoint interval must be a finite time > 0 s (got {interval!r})")
-        self.dir = pathlib.Path(out_dir) / "checkpoints"
+        self.dir = pathlib.Path(out_dir) / "checkpoints" if out_dir is not None else None  # None: schedule only
         self.interval = float(interval)
         self.next_time = float(interval) if next_time is None else float(next_time)
         self.written = 0
@@ -228,3 +233,43 @@ class Checkpointer:
         for old in checkpoint_paths(self.dir.parent)[:-KEEP]:
             old.unlink(missing_ok=True)
         return path
+
+
+def merge_rank_states(parts, rank_sums, first=True):
+    """One state from the parts the ranks of a distributed run wrote (each rank's :func:`capture`): the
+    particles of all ranks (ordered by id), the per-rank counters ``rank_sums`` (paths into the state)
+    summed on the ``first`` rank and zero elsewhere, the rest (time, step, schedule, the replicated
+    buffers) from rank 0's part."""
+    out = copy.deepcopy(parts[0])
+    fluids = [p["fluid"]["@component"] for p in parts]
+    ids = np.concatenate([f["id"] for f in fluids])
+    order = np.argsort(ids, kind="stable")
+    out["fluid"]["@component"] = {k: np.concatenate([f[k] for f in fluids])[order] for k in fluids[0]}
+    for path in rank_sums:
+        total = None
+        for p in parts:
+            node = p
+            for key in path:
+                node = node[key]["@component"] if isinstance(node[key], dict) and "@component" in node[key] else node[key]
+            total = copy.deepcopy(node) if total is None else _add(total, node)
+        _set_path(out, path, total if first else _zero(total))
+    return out
+
+
+def _add(a, b):
+    if isinstance(a, dict):
+        return {k: _add(a[k], b[k]) for k in a}
+    return a + b
+
+
+def _zero(a):
+    if isinstance(a, dict):
+        return {k: _zero(v) for k, v in a.items()}
+    return type(a)(0)
+
+
+def _set_path(state, path, value):
+    node = state
+    for key in path[:-1]:
+        node = node[key]["@component"] if isinstance(node[key], dict) and "@component" in node[key] else node[key]
+    node[path[-1]] = value

@@ -40,6 +40,9 @@ class Simulation:
     #: the mutable state of the time loop a checkpoint holds (components listed by attribute name)
     CHECKPOINT_STATE = ("time", "step", "dt", "rebuilds", "wall_corrections", "limiter", "timers", "fluid", "rhs",
                         "next_snapshot", "next_diagnostics", "last_diagnostics_step")
+    #: state entries that are per-rank counts in a distributed run (their sum is the run's); a checkpoint
+    #: of R ranks restarted on another count sums them (solver.checkpoint.merge_rank_states)
+    RANK_SUMS = (("wall_corrections",), ("rhs", "pairs_evaluated"))
 
     def __init__(self, scene, t_end, out_dir=None, snapshot_interval=None, diagnostics_interval=0.0,
                  progress_interval_s=5.0, stream=None, extra_record=None):
@@ -141,7 +144,7 @@ class Simulation:
         ``run_info`` (JSON-able) is stored in each, for the driver that restarts from it."""
         from .checkpoint import Checkpointer
 
-        if self.out_dir is None:
+        if self.out_dir is None and getattr(self, "root", True):  # other ranks keep the schedule only
             raise ValueError("checkpoints need an output folder (out_dir)")
         self.checkpointer = Checkpointer(self.out_dir, interval)
         self.run_info = dict(run_info or {})
@@ -172,6 +175,10 @@ class Simulation:
         from .checkpoint import restore
 
         time, _, state, run = checkpoint
+        if "ranks" in state:  # written by a distributed run: one state from all ranks' parts
+            from .checkpoint import merge_rank_states
+
+            state = merge_rank_states(state["ranks"], self.RANK_SUMS)
         if len(state["callbacks"]) != len(self.callbacks):
             raise ValueError(f"the checkpoint holds {len(state['callbacks'])} callbacks, this run has "
                              f"{len(self.callbacks)}: add the same probes before resuming")

@@ -24,6 +24,8 @@ class OpenChannelSimulation(Simulation):
     """Advance an :class:`~.scene.OpenChannelScene` (same parameters as ``Simulation``)."""
 
     CHECKPOINT_STATE = Simulation.CHECKPOINT_STATE + ("open", "flux", "n_damped")
+    #: under MPI each rank counts the buffer events it saw; the run's totals are the sums over the ranks
+    RANK_SUMS = Simulation.RANK_SUMS + (("open", "totals"), ("open", "mass_in"), ("open", "mass_out"))
 
     def __init__(self, scene, t_end, **kwargs):
         super().__init__(scene, t_end, **kwargs)

@@ -120,6 +120,7 @@ class DistributedOpenChannelSimulation(OpenChannelSimulation, DistributedSimulat
     columns and record read the counters summed over the ranks (:meth:`_open_totals`)."""
 
     rhs_class = DistributedOpenRightHandSide
+    CHECKPOINT_STATE = OpenChannelSimulation.CHECKPOINT_STATE + ("migrated", "rebalances", "rebalance_moved")
 
     def _open_totals(self):
         """The open-boundary counters and masses summed over the ranks (collective)."""

@@ -31,6 +31,12 @@ class RankOutputs:
     def snapshot(self, step, time, fields, label=None):
         self.inner.snapshot(step, time, fields, label)  # fields is None off rank 0, whose writer ignores it
 
+    def checkpoint_state(self):
+        return self.inner.checkpoint_state()
+
+    def resume(self, state):
+        self.inner.resume(state)
+
     def progress(self, wall_s):
         if self.sim.root:
             self.inner.progress(wall_s)

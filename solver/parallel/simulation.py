@@ -24,6 +24,7 @@ from ..guard import BlowUpError
 from ..particles import FLUID
 from ..simulation import Simulation
 from ..timestep import max_norm, stable_dt
+from ..checkpoint import merge_rank_states
 from .comm import allreduce_max, allreduce_max_vec, allreduce_sum
 from .decomposition import SlabDecomposition, imbalance
 from .migration import migrate, redistribute
@@ -92,6 +93,8 @@ class DistributedSimulation(Simulation):
     """
 
     rhs_class = DistributedRightHandSide  #: the serial right-hand side is adopted into this class
+    #: this rank's part of a checkpoint (solver.checkpoint); the traffic counters are global sums already
+    CHECKPOINT_STATE = Simulation.CHECKPOINT_STATE + ("migrated", "rebalances", "rebalance_moved")
 
     def __init__(self, scene, t_end, comm, halo="wide", rebalance_threshold=0.1, out_dir=None, cuts=None,
                  balance="count", **kwargs):
@@ -304,6 +307,51 @@ class DistributedSimulation(Simulation):
     def _make_outputs(self):
         return RankOutputs(self, super()._make_outputs())
 
+    # ------------------------------------------------------------------ checkpoints (collective)
+    def _write_checkpoint(self, wall_s: float) -> None:
+        """Every rank's state gathered to rank 0, which writes one file: ``{"ranks": [state of rank 0,
+        ...], "cuts": the slab cuts}`` -- a restart on as many ranks gives each its own part back
+        (bit-identical), on another count the parts are merged and cut anew (:meth:`resume_from`)."""
+        ck = self.checkpointer
+        outputs = self._writers.checkpoint_state()
+        states = self.comm.gather(self.checkpoint_state(), root=0)
+        if self.root:
+            run = {**self.run_info, "outputs": outputs, "wall_time_s": self.wall_time_before + wall_s,
+                   "checkpoint_interval": ck.interval, "ranks": self.comm.Get_size()}
+            ck.write(self.time, self.step, {"ranks": states, "cuts": self.decomposition.cuts.copy()}, run)
+        else:
+            ck.advance_past(self.time)
+        self._rebuild_next = True
+
+    def resume_from(self, checkpoint) -> None:
+        """Continue from a checkpoint of a serial or distributed run (collective; every rank reads the
+        same file).  Written on as many ranks: each rank takes its own part and the cuts (the run
+        continues bit-identically).  Otherwise all particles are merged, cut anew for this rank count
+        (balanced on the checkpoint's particles) and each rank keeps its slab; the per-rank counters
+        are summed onto rank 0 (the run agrees to round-off with the uninterrupted one)."""
+        time, step, state, run = checkpoint
+        parts = state["ranks"] if "ranks" in state else [state]
+        size = self.comm.Get_size()
+        if len(parts) == size:
+            d = self.decomposition
+            self._set_decomposition(SlabDecomposition(d.origin, d.cell, d.n_cells,
+                                                      np.asarray(state["cuts"], dtype=np.int64), d.min_cells))
+            mine = parts[self.rank]
+        else:
+            mine = merge_rank_states(parts, self.RANK_SUMS, first=self.root)
+        for name in ("migrated", "rebalances", "rebalance_moved"):  # absent from a serial run's checkpoint
+            mine.setdefault(name, 0)
+        if not self.root:  # only rank 0 calls the callbacks (probes): the others keep no rows
+            mine = {**mine, "callbacks": [{**cb, "state": None} for cb in mine["callbacks"]]}
+        super().resume_from((time, step, mine, run))
+        if len(parts) != size:
+            f = self.fluid
+            d = self.decomposition.rebalanced(self.decomposition.histogram(f.x[:, 0]))
+            self._set_decomposition(d)
+            sel = np.nonzero(d.owner_of(f.x[:, 0]) == self.rank)[0]
+            self.fluid = type(f)(f.x[sel].copy(), f.v[sel].copy(), f.rho[sel].copy(), f.m[sel].copy(),
+                                 f.id[sel].copy())
+
     def parallel_record(self) -> dict:
         """Decomposition, traffic and timing facts of this run (collective; for run.json and benchmarks)."""
         comm = self.comm
@@ -329,3 +377,4 @@ class DistributedSimulation(Simulation):
             "seconds_max_over_ranks": dict(zip(("halo", "migrate", "rebalance", "steps"), tmax.tolist())),
             "seconds_mean_over_ranks": dict(zip(("halo", "migrate", "rebalance", "steps"), (tsum / size).tolist())),
         }
+
