@@ -7,7 +7,7 @@
 
 Exit codes: 0 completed, 2 bad input (message names file and key), 3 the run
 blew up (message names step, time, particles and cause; run.json says so),
-130 interrupted.
+130 interrupted (SIGINT/SIGTERM: stopped at a step with a last checkpoint).
 """
 import argparse
 import sys

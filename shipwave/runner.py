@@ -93,10 +93,10 @@ def run_scene(cfg, out, quiet=False, checkpoint_interval=None, resume=None):
 
         probes = ProbeRecorder(cfg.probes, Path(out) / "probes.csv", walls_from_scene(cfg.to_dict()), scene.dx)
         sim.add_callback(probes, cfg.run.diagnostics_interval)
-    if checkpoint_interval is not None:
-        from .restart import run_info
+    from .restart import run_info
 
-        sim.enable_checkpoints(checkpoint_interval, run_info(cfg, extra))
+    # every DT simulated seconds, and always a last one when SIGINT or SIGTERM stops the run early
+    sim.enable_checkpoints(checkpoint_interval, run_info(cfg, extra))
     if resume is not None:
         sim.resume_from(resume[0])
         if not quiet:

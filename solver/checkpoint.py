@@ -210,12 +210,12 @@ class Checkpointer:
     :data:`KEEP` kept).  ``due(time)`` says whether one is due; ``write`` takes the state and the run
     information from the caller (the time loop)."""
 
-    def __init__(self, out_dir, interval: float, next_time: float | None = None):
-        if not (interval > 0 and math.isfinite(interval)):
-            raise ValueError(f"checkpoint interval must be a finite time > 0 s (got {interval!r})")
+    def __init__(self, out_dir, interval: float | None, next_time: float | None = None):
+        if interval is not None and not (interval > 0 and math.isfinite(interval)):
+            raise ValueError(f"checkpoint interval must be a finite time > 0 s or None (got {interval!r})")
         self.dir = pathlib.Path(out_dir) / "checkpoints" if out_dir is not None else None  # None: schedule only
-        self.interval = float(interval)
-        self.next_time = float(interval) if next_time is None else float(next_time)
+        self.interval = None if interval is None else float(interval)  # None: on demand (a stop signal) only
+        self.next_time = math.inf if interval is None else (float(interval) if next_time is None else float(next_time))
         self.written = 0
 
     def due(self, time: float, eps: float) -> bool:
@@ -223,7 +223,7 @@ class Checkpointer:
 
     def advance_past(self, time: float) -> None:
         """The next checkpoint time: the first multiple of the interval after ``time``."""
-        while self.next_time <= time + 1e-12 * max(1.0, abs(time)):
+        while self.interval is not None and self.next_time <= time + 1e-12 * max(1.0, abs(time)):
             self.next_time += self.interval
 
     def write(self, time: float, step: int, state: dict, run: dict) -> pathlib.Path:

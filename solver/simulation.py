@@ -6,6 +6,8 @@ written atomically (see :mod:`solver.io`).  Output times are hit exactly by
 shortening the step that would overshoot them.
 """
 import math
+import signal
+import threading
 import time as wallclock
 from pathlib import Path
 
@@ -16,6 +18,34 @@ from .guard import BlowUpError, check_state
 from .integrators import RK4
 from .particles import FLUID
 from .timestep import max_norm, stable_dt
+
+
+class StopSignals:
+    """SIGINT (Ctrl-C) and SIGTERM (a batch system's wall-time limit) while a run is in its loop: the first
+    asks the loop to stop at the next step boundary, after a last checkpoint; a second SIGINT interrupts at
+    once (KeyboardInterrupt).  Installed only in the main thread (signal handlers live there)."""
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __init__(self):
+        self.received = None  # the first signal's name
+        self._old = {}
+
+    def _handler(self, signum, frame):
+        if self.received is not None and signum == signal.SIGINT:
+            raise KeyboardInterrupt
+        self.received = signal.Signals(signum).name
+
+    def __enter__(self):
+        if threading.current_thread() is threading.main_thread():
+            for s in self.SIGNALS:
+                self._old[s] = signal.signal(s, self._handler)
+        return self
+
+    def __exit__(self, *exc):
+        for s, h in self._old.items():
+            signal.signal(s, h)
+        self._old = {}
 
 
 class Simulation:
@@ -139,9 +169,10 @@ class Simulation:
                 cb[2] = self.time + cb[0]
 
     # ------------------------------------------------------------------ checkpoints
-    def enable_checkpoints(self, interval: float, run_info: dict = None) -> None:
-        """Write a checkpoint every ``interval`` simulated seconds into ``out_dir/checkpoints``;
-        ``run_info`` (JSON-able) is stored in each, for the driver that restarts from it."""
+    def enable_checkpoints(self, interval: float = None, run_info: dict = None) -> None:
+        """Write a checkpoint every ``interval`` simulated seconds into ``out_dir/checkpoints`` (None:
+        only when a stop signal ends the run early); ``run_info`` (JSON-able) is stored in each, for
+        the driver that restarts from it."""
         from .checkpoint import Checkpointer
 
         if self.out_dir is None and getattr(self, "root", True):  # other ranks keep the schedule only
@@ -167,6 +198,10 @@ class Simulation:
                "checkpoint_interval": ck.interval}
         ck.write(self.time, self.step, state, run)
         self._rebuild_next = True  # the next step rebuilds (sorted) as the restarted run's first does
+
+    def _stop_requested(self, signals) -> bool:
+        """Whether a stop signal arrived (a hook: the distributed loop agrees over all ranks)."""
+        return signals.received is not None
 
     def resume_from(self, checkpoint) -> None:
         """Continue from ``checkpoint`` = ``(time, step, state, run)`` of
@@ -211,7 +246,9 @@ class Simulation:
         eps = 1e-12 * max(1.0, self.t_end)
         last_good = backup = None
         status, error = "completed", None
+        signals = StopSignals()
         try:
+            signals.__enter__()
             self._check(initial=True)
             while True:
                 if self.time >= self.next_diagnostics - eps and self.step != self.last_diagnostics_step:
@@ -230,8 +267,16 @@ class Simulation:
                     self._run_callbacks(eps, final=True)
                     break
                 self._run_callbacks(eps)
-                if self.checkpointer is not None and self.checkpointer.due(self.time, eps):
+                stop = self._stop_requested(signals)
+                if self.checkpointer is not None and (stop or self.checkpointer.due(self.time, eps)):
                     self._write_checkpoint(wallclock.perf_counter() - t_wall0)
+                if stop:
+                    status = "interrupted"
+                    error = (f"stopped by {signals.received or 'a signal on another rank'} at t = {self.time:.6g} s "
+                             f"(step {self.step})" + (f"; continue with: shipwave run --restart {self.out_dir}"
+                                                      if self.checkpointer is not None else ""))
+                    w.message(error)
+                    break
                 # the state before the step, kept in one reused buffer for the blow-up report
                 backup = self.fluid.copy_into(backup)
                 last_good = (self.step, self.time, backup)
@@ -247,8 +292,10 @@ class Simulation:
                 w.snapshot(self.step, self.time, self._fields())  # the faulty initial layout, for inspection
             w.message(error)
         except KeyboardInterrupt:
-            status, error = "interrupted", "interrupted by the user (Ctrl-C)"
+            status, error = "interrupted", "interrupted by the user (Ctrl-C twice: no last checkpoint)"
             w.message(error)
+        finally:
+            signals.__exit__()
         wall = self.wall_time_before + wallclock.perf_counter() - t_wall0
         return w.finish(status=status, error=error, wall_time_s=wall)
 

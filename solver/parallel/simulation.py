@@ -308,6 +308,10 @@ class DistributedSimulation(Simulation):
         return RankOutputs(self, super()._make_outputs())
 
     # ------------------------------------------------------------------ checkpoints (collective)
+    def _stop_requested(self, signals) -> bool:
+        """A stop signal on any rank stops every rank at the same step (one small collective per step)."""
+        return bool(allreduce_max(self.comm, 1.0 if signals.received is not None else 0.0))
+
     def _write_checkpoint(self, wall_s: float) -> None:
         """Every rank's state gathered to rank 0, which writes one file: ``{"ranks": [state of rank 0,
         ...], "cuts": the slab cuts}`` -- a restart on as many ranks gives each its own part back

@@ -235,3 +235,43 @@ def test_resume_without_checkpoints_starts_the_run(tmp_path, helpers):
     res = helpers.run_cli(["run", DAM, "--out", out, *DAM_ARGS, "--resume"], out)
     assert res.code == 0, res.stderr
     assert "restarts" not in json.loads((out / "run.json").read_text())
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_stop_signal_ends_with_a_last_checkpoint_and_the_restart_continues(dam_reference, tmp_path, helpers, sig):
+    """Ctrl-C, or a batch system's SIGTERM at its wall-time limit: the run stops at the next step boundary
+    with a checkpoint (none was due: no --checkpoint-interval here), exit 130 and run.json 'interrupted';
+    --restart then ends where the uninterrupted run does.  Not bit-identical: the restarted run rebuilds
+    its neighbour table at that step, the uninterrupted one did not (summation order only)."""
+    out = tmp_path / "stopped"
+    argv = helpers.shipwave_command() + ["run", str(DAM), "--out", str(out), "--scale", "2", "--t-end", "0.12",
+                                         "--threads", "1"]
+    proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=tmp_path,
+                            env=helpers.subprocess_env(), start_new_session=True)
+    try:
+        t0 = time.monotonic()
+        while not (out / "diagnostics.csv").exists():  # written at the first snapshot, t = 0
+            assert proc.poll() is None and time.monotonic() - t0 < 300
+            time.sleep(0.01)
+        proc.send_signal(sig)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == 130, err
+    assert f"stopped by {sig.name}" in err and "shipwave run --restart" in err
+    helpers.assert_no_traceback(err)
+    rec = json.loads((out / "run.json").read_text())
+    assert rec["status"] == "interrupted" and rec["time_reached"] < 0.12
+    (ck,) = checkpoint_paths(out)
+    assert read_checkpoint(ck)[1] == rec["steps"]
+    res = helpers.run_cli(["run", "--restart", out, "--quiet"], out)
+    assert res.code == 0, res.stderr
+    with h5py.File(sorted((dam_reference / "snapshots").glob("*.h5"))[-1]) as a, \
+            h5py.File(sorted((out / "snapshots").glob("*.h5"))[-1]) as b:
+        assert a.attrs["time"] == b.attrs["time"]
+        ia, ib = np.argsort(a["id"][()]), np.argsort(b["id"][()])
+        for k in ("position", "velocity", "density"):
+            x, y = a[k][()][ia], b[k][()][ib]
+            assert np.abs(x - y).max() <= 1e-12 * np.abs(x).max(), k

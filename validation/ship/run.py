@@ -80,6 +80,16 @@ def _cpu_model():
         return platform.processor()
 
 
+def _effective_reynolds(rec, U, L):
+    """The alpha term's viscosity nu = alpha h c0 / 10 (3D) and U L / nu: the run's effective Reynolds number."""
+    sc = rec.get("scene") or {}
+    nu = sc.get("artificial_viscosity_m2_s")
+    if nu is None:  # a run.json written before the summary quoted it
+        alpha = ((rec.get("scene_config") or {}).get("numerics") or {}).get("alpha", 0.0)
+        nu = alpha * sc["h"] * sc["c0"] / 10.0
+    return {"artificial_viscosity_m2_s": nu, "reynolds_number_artificial": U * L / nu if nu > 0 else None}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--case", required=True, help="ship scene file, e.g. config/cases/wigley_fn0.316.yaml")
@@ -142,6 +152,8 @@ def main(argv=None):
         "n_particles": rec.get("n_particles"), "steps": rec.get("steps"), "wall_time_s": rec.get("wall_time_s"),
         "threads": threads, "core_hours": (rec.get("wall_time_s") or 0) * (threads or 2) / 3600.0,
         "cpu": _cpu_model(),
+        "run_command": argv, "overrides": ((rec.get("scene_config") or {}).get("provenance") or {}).get("overrides"),
+        **_effective_reynolds(rec, fn * math.sqrt(cfg.physics.g * L), L),
     })
     write_json_atomic(out / "metrics.json", metrics)
     summary = {k: [(r["metric"], r["value"]) for r in v["summary"]] for k, v in metrics["comparisons"].items()}
