@@ -119,7 +119,7 @@ def pack(scene, movable: np.ndarray, iterations: int = 60, step: float = STEP, m
         move *= np.minimum(1.0, cap / np.maximum(length, 1e-300))[:, None]
         move[~movable] = 0.0
         x += move
-        corrections += rhs.bodies.enforce_no_penetration(x, zero_v, 0.3 * dx)
+        corrections += rhs.bodies.enforce_no_penetration(x, zero_v, rhs.bodies.SAFEGUARD_DX * dx)
         eps = mismatch(scene, x, fluid.m, rhs)
         if progress is not None:
             progress(it + 1, float(np.linalg.norm(eps[movable], axis=1).mean() * h) if movable.any() else 0.0)

@@ -138,20 +138,26 @@ class Simulation:
             self.rebuilds += 1
 
     # ------------------------------------------------------------------ one step
+    def _global_max(self, value: float) -> float:
+        """The maximum of ``value`` over the run (a hook: the distributed loop reduces it over the ranks)."""
+        return value
+
     def advance(self, dt_max: float = math.inf) -> float:
-        """One RK4 step of at most ``dt_max``; returns the step taken."""
+        """One RK4 step of at most ``dt_max``; returns the step taken (collective in a distributed run:
+        the speeds and accelerations that set the step are maxima over all ranks)."""
         s = self.scene
         t0 = wallclock.perf_counter()
-        u_max = max_norm(self.fluid.v)
+        u_max = self._global_max(max_norm(self.fluid.v))
         self._maybe_rebuild(u_max)
         self.integrator.first_stage(self.fluid, self.rhs)
-        dt, self.limiter = stable_dt(s.h, s.eos.c0, s.cfl, u_max, max_norm(self.integrator.acc))
+        a_max = self._global_max(max_norm(self.integrator.acc))
+        dt, self.limiter = stable_dt(s.h, s.eos.c0, s.cfl, u_max, a_max)
         dt = min(dt, dt_max)
         self.integrator.finish_step(self.fluid, self.rhs, dt, before_stage=self._check_stage)
-        if s.walls is not None:
-            self.wall_corrections += s.walls.enforce_no_penetration(self.fluid.x, self.fluid.v, 0.25 * s.dx)
-        if self.rhs.bodies is not None:  # the elements' footprints: method_notes §4.5, d_min = 0.3 dx
-            self.wall_corrections += self.rhs.bodies.enforce_no_penetration(self.fluid.x, self.fluid.v, 0.3 * s.dx)
+        for walls in (s.walls, getattr(self.rhs, "bodies", None)):  # the safeguards (method_notes §4.5)
+            if walls is not None:
+                self.wall_corrections += walls.enforce_no_penetration(self.fluid.x, self.fluid.v,
+                                                                      walls.SAFEGUARD_DX * s.dx)
         self.time += dt
         self.step += 1
         self.timers["steps"] += wallclock.perf_counter() - t0
@@ -331,7 +337,7 @@ class Simulation:
         """Pressure force, its moment and the reaction force on each body for the current state:
         ``{name: (F [N], M [N m], F_reaction [N])}``."""
         if self.rhs.table is None:
-            self._maybe_rebuild(max_norm(self.fluid.v))
+            self._maybe_rebuild(self._global_max(max_norm(self.fluid.v)))
         reaction = self.rhs.body_reactions(self.fluid.x, self.fluid.v, self.fluid.rho, self.fluid.m)
         return {k: fm + (reaction[b],) for b, (k, fm) in enumerate(self.rhs.bodies.forces().items())}
 

@@ -221,6 +221,9 @@ class BoundaryIntegralWalls:
         (p_j + p_i) form of the seed, or the (p_j - p_i) fallback of method_notes §4.4.
     """
 
+    #: the safeguard's distance d_min in particle spacings (method_notes §4.5: d_min = 0.3 dx)
+    SAFEGUARD_DX = 0.3
+
     def __init__(self, elements, kernel, h, gravity, rho0, mirror_walls=None, reach=None, pressure_form="symmetric"):
         if pressure_form not in ("symmetric", "difference"):
             raise ValueError(f"pressure_form must be 'symmetric' or 'difference', not {pressure_form!r}")

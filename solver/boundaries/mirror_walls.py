@@ -160,6 +160,9 @@ class MirrorWalls:
         Acceleration used for the hydrostatic pressure extrapolation [m/s^2].
     """
 
+    #: the safeguard's distance d_min in particle spacings (method_notes §4.5): a quarter spacing
+    SAFEGUARD_DX = 0.25
+
     def __init__(self, planes, gravity):
         self.planes = list(planes)
         self.lo = np.zeros(3)

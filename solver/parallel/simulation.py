@@ -14,7 +14,6 @@ Outputs are gathered on rank 0 and written there with the serial writers:
 the same files as a serial run, particles ordered by id.
 """
 import copy
-import math
 import time as wallclock
 
 import numpy as np
@@ -23,7 +22,7 @@ from .. import diagnostics
 from ..guard import BlowUpError
 from ..particles import FLUID
 from ..simulation import Simulation
-from ..timestep import max_norm, stable_dt
+from ..timestep import max_norm
 from ..checkpoint import merge_rank_states
 from .comm import allreduce_max, allreduce_max_vec, allreduce_sum
 from .decomposition import SlabDecomposition, imbalance
@@ -174,26 +173,9 @@ class DistributedSimulation(Simulation):
         self.rhs.decomposition = d
 
     # ------------------------------------------------------------------ one step
-    def advance(self, dt_max: float = math.inf) -> float:
-        """One RK4 step of at most ``dt_max`` on every rank (collective); returns the step taken."""
-        s = self.scene
-        t0 = wallclock.perf_counter()
-        u_max = allreduce_max(self.comm, max_norm(self.fluid.v))
-        self._maybe_rebuild(u_max)
-        self.integrator.first_stage(self.fluid, self.rhs)
-        a_max = allreduce_max(self.comm, max_norm(self.integrator.acc))
-        dt, self.limiter = stable_dt(s.h, s.eos.c0, s.cfl, u_max, a_max)
-        dt = min(dt, dt_max)
-        self.integrator.finish_step(self.fluid, self.rhs, dt, before_stage=self._check_stage)
-        if s.walls is not None:
-            self.wall_corrections += s.walls.enforce_no_penetration(self.fluid.x, self.fluid.v, 0.25 * s.dx)
-        if getattr(self.rhs, "bodies", None) is not None:  # as in the serial loop (method_notes §4.5)
-            self.wall_corrections += self.rhs.bodies.enforce_no_penetration(self.fluid.x, self.fluid.v, 0.3 * s.dx)
-        self.time += dt
-        self.step += 1
-        self.timers["steps"] += wallclock.perf_counter() - t0
-        self.dt = dt
-        return dt
+    def _global_max(self, value: float) -> float:
+        """Maxima over the ranks (collective): every rank takes the same step (Simulation.advance)."""
+        return allreduce_max(self.comm, value)
 
     # ------------------------------------------------------------------ collective helpers
     def _check(self, initial=False) -> None:
@@ -240,7 +222,7 @@ class DistributedSimulation(Simulation):
         pressure force is counted by the rank whose slab holds its centroid -- that rank has all the
         fluid within R of it -- and each particle's reaction by the rank that owns it; then summed."""
         if self.rhs.table is None:
-            self._maybe_rebuild(allreduce_max(self.comm, max_norm(self.fluid.v)))
+            self._maybe_rebuild(self._global_max(max_norm(self.fluid.v)))
         reaction = self.rhs.body_reactions(self.fluid.x, self.fluid.v, self.fluid.rho, self.fluid.m)
         b = self.rhs.bodies
         mine = self.decomposition.owner_of(b.elements.centroid[:, 0]) == self.rank
@@ -295,7 +277,7 @@ class DistributedSimulation(Simulation):
         b = getattr(self.rhs, "bodies", None)
         if b is not None:
             if self.rhs.table is None:
-                self._maybe_rebuild(allreduce_max(self.comm, max_norm(self.fluid.v)))
+                self._maybe_rebuild(self._global_max(max_norm(self.fluid.v)))
             self.rhs.refresh_wall_pressure(self.fluid.x, self.fluid.v, self.fluid.rho, self.fluid.m)
             mine = self.decomposition.owner_of(b.elements.centroid[:, 0]) == self.rank
             both = allreduce_sum(self.comm, np.concatenate((np.where(mine, b.p_s, 0.0), np.where(mine, b.shepard, 0.0))))
