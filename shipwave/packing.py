@@ -20,15 +20,6 @@ import numpy as np
 REACH_SUPPORTS = 2.0
 
 
-def still_water_level(cfg):
-    """The common top [m] of the fluid blocks when they share one and gravity is along -z, else None."""
-    tops = {round(b.max[2], 12) for b in cfg.fluid}
-    g = cfg.physics.gravity
-    if len(tops) != 1 or g[0] != 0.0 or g[1] != 0.0 or not g[2] < 0.0:
-        return None
-    return float(cfg.fluid[0].max[2])
-
-
 def movable_mask(cfg, scene) -> np.ndarray:
     """Boolean mask over ``scene.fluid``: the particles ``packing:`` may move (module docstring)."""
     x = scene.fluid.x
@@ -37,7 +28,7 @@ def movable_mask(cfg, scene) -> np.ndarray:
     ch = getattr(scene, "channel", None)
     if ch is not None:  # the open channel: not next to the (absent) inflow buffer, not the outflow buffer
         near &= (x[:, 0] > ch.x_in + support) & (x[:, 0] < ch.x_out)
-    if still_water_level(cfg) is not None:
+    if cfg.still_water_level is not None:
         return near
     top = np.full(x.shape[0], -np.inf)
     tol = 1e-9 * max(1.0, float(np.abs(x).max()))
@@ -56,7 +47,7 @@ def pack_scene(scene, cfg, quiet):
         print(f"shipwave: {cfg.name}: packing {int(movable.sum())} particles next to the bodies "
               f"({cfg.packing.iterations} iterations)", flush=True)
     closed = _closed(scene)
-    closed, record = pack(closed, movable, iterations=cfg.packing.iterations, surface_level=still_water_level(cfg))
+    closed, record = pack(closed, movable, iterations=cfg.packing.iterations, surface_level=cfg.still_water_level)
     scene = dataclasses.replace(scene, fluid=closed.fluid)
     if not quiet:
         b, a = record["mismatch_before"], record["mismatch_after"]

@@ -225,6 +225,11 @@ class SceneConfig:
     scale: float = 1.0           # dx multiplier that was applied
     overrides: tuple[tuple[str, Any], ...] = field(default=(), compare=False, hash=False)
 
+    @property
+    def still_water_level(self) -> float | None:
+        """z [m] of the still water (:func:`still_water_level`; None: blocks of different tops)."""
+        return still_water_level(self.to_dict(provenance=False))
+
     def to_dict(self, provenance: bool = True) -> dict:
         """Plain JSON-able dict of the effective scene.
 
@@ -262,6 +267,20 @@ class SceneConfig:
                 "c0_derived": self.physics.c0_derived,
             }
         return out
+
+
+def still_water_level(d: dict) -> float | None:
+    """The still-water level z [m] of a scene in file form (``SceneConfig.to_dict()``, run.json's
+    ``scene_config``): the bed plus the inflow depth in an open channel; in a closed scene with gravity
+    along -z, the common top of the fluid blocks; None when the blocks' tops differ (no single level)."""
+    ob = d.get("open_boundaries")
+    if ob:
+        return float(d["domain"]["min"][2] + ob["inflow"]["depth"])
+    tops = {round(float(b["box"]["max"][2]), 12) for b in d["fluid"]}
+    g = d["physics"]["gravity"]
+    if len(tops) != 1 or g[0] != 0.0 or g[1] != 0.0 or not g[2] < 0.0:
+        return None
+    return float(d["fluid"][0]["box"]["max"][2])
 
 
 def _plain(value: Any) -> Any:

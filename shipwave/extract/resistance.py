@@ -38,7 +38,7 @@ def wave_resistance(run, window):
     from solver.io.diagnostics import read_diagnostics
 
     from .images import walls_from_scene
-    from .surface import still_water_level
+    from .surface import reference_level
 
     cfg = run.scene_config
     ob = cfg.get("open_boundaries")
@@ -58,7 +58,7 @@ def wave_resistance(run, window):
         S = hydro.get(name, {}).get("wetted_surface")
         if not S or f"force_{name}_x" not in d:
             continue
-        level = hydro[name].get("waterline_z", still_water_level(cfg))
+        level = hydro[name].get("waterline_z", reference_level(cfg))
         frac = simulated_fraction(elements, b, level, walls)
         q = 0.5 * rho0 * U * U * S * frac
         rec = {"body": name, "time": t, "U": U, "rho0": rho0, "wetted_surface": S, "simulated_fraction": frac,

@@ -11,6 +11,7 @@ from solver.io import read_snapshot
 from solver.kernels import get_kernel
 from solver.open_boundaries.simulation import BUFFER
 
+from ..config.model import still_water_level
 from .bodies import body_images, mask_inside, waterline
 from .colour import surface_elevation
 from .images import wall_images, walls_from_scene
@@ -49,13 +50,12 @@ class ExtractSpec:
         )
 
 
-def still_water_level(scene_config) -> float:
-    """The still-water level z [m] of a scene: bed + inflow depth in an open channel, else the top of the
-    highest fluid block."""
-    ob = scene_config.get("open_boundaries")
-    if ob:
-        return float(scene_config["domain"]["min"][2] + ob["inflow"]["depth"])
-    return float(max(b["box"]["max"][2] for b in scene_config["fluid"]))
+def reference_level(scene_config) -> float:
+    """The level elevations are measured from [m]: the still-water level
+    (:func:`shipwave.config.model.still_water_level`), or, where the fluid blocks' tops differ (a dam
+    break's column and floor layer), the top of the highest block."""
+    level = still_water_level(scene_config)
+    return level if level is not None else float(max(b["box"]["max"][2] for b in scene_config["fluid"]))
 
 
 def symmetry_plane(scene_config):
@@ -191,7 +191,7 @@ def _profile_stations(run, elements, hydro, spec):
         sel = elements.body == b
         if not elements.closed[b] or not sel.any():
             continue
-        level = hydro.get(name, {}).get("waterline_z", still_water_level(run.scene_config))
+        level = hydro.get(name, {}).get("waterline_z", reference_level(run.scene_config))
         zc = elements.centroid[sel, 2]
         if not (zc.min() < level < zc.max()):
             continue  # submerged or above the water: no waterline

@@ -149,7 +149,7 @@ def _from_scene(args):
                    "--fn instead.")
     b = wig[0]
     L, pos = float(b.param("length", 1.0)), b.param("position", (0.0, 0.0, 0.0))
-    if abs(pos[0] - 0.5 * L) > 1e-9 * L or abs(pos[2] - (cfg.domain.min[2] + cfg.open_boundaries.depth)) > 1e-9 * L:
+    if abs(pos[0] - 0.5 * L) > 1e-9 * L or abs(pos[2] - cfg.still_water_level) > 1e-9 * L:
         raise _Bad(f"--scene {args.scene}: the hull {b.name} is not in the ship frame (bow at x = 0 on the still "
                    "water). Fix: place it at position [L/2, 0, still-water level], or give --hull and --fn.")
     g = cfg.physics.g

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from shipwave.config import load_scene
-from shipwave.packing import movable_mask, still_water_level
+from shipwave.packing import movable_mask
 from shipwave.scenes import build_scene
 
 CASES = Path(__file__).resolve().parents[2] / "config" / "cases"
@@ -18,7 +18,7 @@ CASES = Path(__file__).resolve().parents[2] / "config" / "cases"
 def test_still_water_is_packed_up_to_the_surface():
     cfg = load_scene(CASES / "hydrostatic_wigley.yaml", scale=2.0)
     scene = build_scene(cfg)
-    assert still_water_level(cfg) == 0.126
+    assert cfg.still_water_level == 0.126
     support = scene.kernel.support * scene.h
     mask = movable_mask(cfg, scene)
     assert np.array_equal(mask, scene.bodies.distance_below(scene.fluid.x, 2 * support))
@@ -30,7 +30,7 @@ def test_blocks_of_different_tops_keep_their_surfaces_fixed():
            {"box": {"min": [0.15, 0.0, 0.0], "max": [0.3, 0.3, 0.26]}}]
     cfg = load_scene(CASES / "hydrostatic_box.yaml", scale=2.0, overrides={"fluid": two})
     scene = build_scene(cfg)
-    assert still_water_level(cfg) is None
+    assert cfg.still_water_level is None
     x = scene.fluid.x
     support = scene.kernel.support * scene.h
     mask = movable_mask(cfg, scene)
