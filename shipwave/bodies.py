@@ -4,15 +4,15 @@ A box becomes a structured tiling of near-square elements
 (:meth:`solver.boundaries.SurfaceElements.box`: the square patches of the
 solid-angle formula then tile each face exactly); a Wigley hull is made by the
 hull stage (:func:`shipwave.hull.make_body`); a file is a ``shipwave-hull``
-HDF5 file written by ``shipwave hull``.  Element size defaults to 0.5 h
-for boxes (method_notes §4.3: gamma error < 6.4e-4 for squares of side 0.5 h).  A
-triangulated hull's element size is its longest edge; a triangle with edge 0.75 h has
-sqrt(area) ~ 0.45 h, so 0.75 h is the default there (the square-patch error is set by sqrt(area)).
+HDF5 file written by ``shipwave hull``.  Element sizes (defaults and limits per kind):
+:data:`shipwave.config.checks.ELEMENT_SIZE_DEFAULT` and ``ELEMENT_SIZE_LIMIT``.
 """
 import numpy as np
 
 from solver.boundaries import SurfaceElements
 from solver.particles import FluidParticles
+
+from .config.checks import default_element_size
 
 
 #: hull-stage hydrostatics kept per body in ``bodies.h5`` (shipwave.hull.io lists them)
@@ -33,7 +33,7 @@ def _body_dicts(cfg):
     h = cfg.numerics.h
     bodies = []
     for j, b in enumerate(cfg.bodies):
-        size = b.element_size if b.element_size is not None else (0.5 if b.kind == "box" else 0.75) * h
+        size = b.element_size if b.element_size is not None else default_element_size(b.kind, h)
         if b.kind == "box":
             el = SurfaceElements.box(b.param("min"), b.param("max"), size, b.name)
             bodies.append({"name": b.name, "centroid": el.centroid, "area": el.area, "normal": el.normal,
@@ -138,7 +138,7 @@ def _check_file_element_size(cfg, j, b, hull):
         f"this run (dx = {cfg.numerics.dx:.4g} m after --scale {cfg.scale:g}); the wall terms lose accuracy "
         "quickly above that (method_notes §4.3)",
         f"mesh the body for this run: shipwave hull ... --scene {cfg.source} --scene-scale {cfg.scale:g} "
-        "--out FILE (element size 0.5 h), or run at a coarser --scale",
+        f"--out FILE (element size {default_element_size('file', 1.0):g} h), or run at a coarser --scale",
         key=f"bodies[{j}].file")
 
 

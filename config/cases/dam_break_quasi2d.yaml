@@ -31,7 +31,7 @@ fluid:                             # required, >= 1 block, filled on a cubic lat
 #     box: {min: [0.3, 0.0, 0.0], max: [0.35, 0.02, 0.05]}        # a box, m
 #     wigley: {length: 1.0, beam: 0.186, draft: 0.063, freeboard: null, position: [0.5, 0.0, 0.1]}
 #     file: hulls/wigley.h5        #   or a file written by `shipwave hull` (relative to this file)
-#     element_size: null           #   m, <= 0.5 h; default null -> 0.5 h
+#     element_size: null           #   m (box <= 0.5 h, hull edges <= h); null -> 0.5 h box, 0.75 h wigley
 # probes: []                       # optional, default []: sampled every diagnostics_interval -> probes.csv
 #   - {name: H1, quantity: height, position: [0.3, 0.01, 0.0]}   # quantity: height (m) | pressure (Pa)
 # open_boundaries: null             # optional, default null (closed scene): an open channel along +x

@@ -31,11 +31,23 @@ def semantic_problems(d: dict, scale: float) -> list[Problem]:
     return probs
 
 
+#: element size of a body in smoothing lengths, by body kind (method_notes §4.3; the one home of these
+#: numbers).  The square side of a box: 0.5 h, the Shepard-factor error < 6.4e-4.  The longest edge of a
+#: triangulated hull: at most h (sqrt(area) ~ 0.6 edge); by default 0.75 h for the Wigley's regular grid
+#: (sqrt(area) ~ 0.45 h) and 0.5 h for a mesh file refined by edge splitting (irregular triangles), which
+#: is what ``shipwave hull --scene`` meshes to.
+ELEMENT_SIZE_DEFAULT = {"box": 0.5, "wigley": 0.75, "file": 0.5}
+ELEMENT_SIZE_LIMIT = {"box": 0.5, "wigley": 1.0, "file": 1.0}
+
+
+def default_element_size(kind: str, h: float) -> float:
+    """The element size [m] a body of ``kind`` (box, wigley, file) gets for smoothing length ``h``."""
+    return ELEMENT_SIZE_DEFAULT[kind] * h
+
+
 def element_size_limit(kind: str, h: float) -> float:
-    """Largest element size [m] of a body for a run of smoothing length ``h`` (method_notes §4.3): the
-    square side of a box, 0.5 h; the longest triangle edge of a hull (``wigley``, ``file``), h
-    (sqrt(area) ~ 0.6 edge)."""
-    return (0.5 if kind == "box" else 1.0) * h
+    """Largest element size [m] of a body of ``kind`` (box, wigley, file) for smoothing length ``h``."""
+    return ELEMENT_SIZE_LIMIT[kind] * h
 
 
 def _relaxation_problems(d: dict) -> list[Problem]:
@@ -166,7 +178,7 @@ def _body_problems(d: dict) -> list[Problem]:
                                "give every body its own name"))
         names.setdefault(b["name"], j)
         es = b.get("element_size")
-        limit = element_size_limit("box" if "box" in b else "hull", h)
+        limit = element_size_limit(next((k for k in ELEMENT_SIZE_LIMIT if k in b), "file"), h)
         if es is not None and es > limit * (1 + 1e-9):
             out.append(Problem(("bodies", j, "element_size"),
                                f"{show(es)} m is larger than {show(limit)} m ({'0.5 h for box squares' if 'box' in b else 'h for triangle edges'}; "

@@ -74,7 +74,7 @@ class Body:
     name: str
     kind: str
     params: tuple          # sorted (key, value) pairs of the kind's mapping (file: (("path", abs path),))
-    element_size: Any      # m, or None for 0.5 h
+    element_size: Any      # m, or None for the kind's default (checks.ELEMENT_SIZE_DEFAULT)
 
     def param(self, key, default=None):
         return dict(self.params).get(key, default)

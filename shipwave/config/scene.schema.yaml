@@ -156,8 +156,8 @@ properties:
           type: [number, "null"]
           exclusiveMinimum: 0
           default: null
-          description: "Target element size, m (box: square side <= 0.5 h; wigley: longest triangle edge <= h). Default null: 0.5 h for a box, 0.75 h for a Wigley hull (sqrt(area) ~ 0.45 h)."
-          x-fix: "give a size in metres, at most half the smoothing length, or null"
+          description: "Target element size, m (box: square side <= 0.5 h; wigley and file: longest triangle edge <= h). Default null: 0.5 h for a box, 0.75 h for a Wigley hull (sqrt(area) ~ 0.45 h); a file keeps its own (shipwave hull --scene meshes at 0.5 h). The numbers: shipwave/config/checks.py ELEMENT_SIZE_DEFAULT, ELEMENT_SIZE_LIMIT."
+          x-fix: "give a size in metres (at most 0.5 h for a box, h for a hull), or null"
   probes:
     type: array
     default: []
