@@ -25,11 +25,12 @@ def set_threads(n):
     numba.set_num_threads(n)
 
 
-def load_case(scene, scale, t_end, sets):
-    """The scene file with ``--scale``, ``--t-end`` and ``--set KEY=VALUE`` items applied; exit 2 on bad input."""
+def load_case(scene, scale, t_end, sets=(), overrides=None):
+    """The scene file with ``--scale``, ``--t-end``, ``--set KEY=VALUE`` items and an ``overrides`` dict
+    (dotted key -> value) applied; exit 2 on bad input."""
     from .config import SceneError, load_scene, parse_override
 
-    overrides = {}
+    overrides = dict(overrides or {})
     try:
         for s in sets:
             k, v = parse_override(s)
