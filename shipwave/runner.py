@@ -103,7 +103,13 @@ def run_scene(cfg, out, quiet=False, checkpoint_interval=None, resume=None):
         if not quiet:
             print(f"shipwave: {cfg.name}: continuing from the checkpoint at t = {sim.time:g} s (step {sim.step})",
                   flush=True)
-    rec = sim.run()
+    try:
+        rec = sim.run()
+    except OSError as exc:  # the outputs could not even be opened (the loop itself reports later failures)
+        print(f"shipwave: {out}: the run's output files could not be written: {exc.strerror or exc}"
+              f"{f' ({exc.filename})' if getattr(exc, 'filename', None) else ''}. Fix: free disk space, "
+              "or give --out on another disk or a folder you can write.", file=sys.stderr)
+        raise SystemExit(3)
     if probes is not None and getattr(sim, "root", True):  # under mpiexec only rank 0 holds the samples
         probes.finish()
     return rec

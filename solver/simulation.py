@@ -300,10 +300,21 @@ class Simulation:
         except KeyboardInterrupt:
             status, error = "interrupted", "interrupted by the user (Ctrl-C twice: no last checkpoint)"
             w.message(error)
+        except OSError as exc:  # an output could not be written: a full disk, a removed folder, permissions
+            status, error = "failed", _output_error(exc, self)
+            w.message(error)
         finally:
             signals.__exit__()
         wall = self.wall_time_before + wallclock.perf_counter() - t_wall0
-        return w.finish(status=status, error=error, wall_time_s=wall)
+        try:
+            return w.finish(status=status, error=error, wall_time_s=wall)
+        except OSError as exc:  # run.json cannot be written either: the record is returned only
+            from .outputs import _record
+
+            if status == "completed":
+                status, error = "failed", _output_error(exc, self)
+                w.message(error)
+            return _record(self, status, error, wall)
 
     # ------------------------------------------------------------------ helpers
     def _check(self, initial=False) -> None:
@@ -351,3 +362,15 @@ class Simulation:
             "id": f.id,
             "kind": np.full(f.n, FLUID, dtype=np.int8),
         }
+
+
+def _output_error(exc: OSError, sim) -> str:
+    """One paragraph for an output that could not be written (every file is written atomically, so
+    what is on disk is complete: the earlier snapshots, the last checkpoint)."""
+    where = f" ({exc.filename})" if getattr(exc, "filename", None) else ""
+    ck = sim.checkpointer is not None and sim.checkpointer.written
+    return (f"an output file could not be written at t = {sim.time:.6g} s (step {sim.step}): "
+            f"{exc.strerror or exc}{where}. The files already written are complete. Fix: free disk space "
+            f"or give --out on another disk" + ("; then continue with shipwave run --restart "
+                                                f"{sim.out_dir}" if ck else "; then run the case again") + ".")
+
