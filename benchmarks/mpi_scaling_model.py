@@ -77,7 +77,7 @@ def main(path):
         print(f"2 ranks x 1 thread, {halo}: model {t:.3f} s/step (E = {c['t_c'] * c['n'] / 2 / t:.2f}), measured "
               f"{meas:.3f} s (E = {by['1x1']['step_median_s'] / 2 / meas:.2f}); halo model {d['H']:.0f} rows, "
               f"measured {by[f'2x1-{halo}']['halo_rows_received_rank0']}")
-    # Figure 3 of the seed: 8M particles; half-domain 3L long, 0.6L half-width, 0.25L deep (method_notes 6.2)
+    # Figure 3 of the seed: 8M particles; an assumed half-domain 3L long, 0.6L half-width, 0.25L deep
     N = 8e6
     L_dx = (N / (3 * 0.6 * 0.25)) ** (1 / 3)
     A = 0.6 * 0.25 * L_dx**2

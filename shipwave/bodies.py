@@ -136,7 +136,7 @@ def _check_file_element_size(cfg, j, b, hull):
         str(cfg.source),
         f"the elements of {b.param('path')} have edges up to {float(edge):.4g} m, larger than h = {h:.4g} m of "
         f"this run (dx = {cfg.numerics.dx:.4g} m after --scale {cfg.scale:g}); the wall terms lose accuracy "
-        "quickly above that (method_notes §4.3)",
+        "quickly above that (docs/validation.md)",
         f"mesh the body for this run: shipwave hull ... --scene {cfg.source} --scene-scale {cfg.scale:g} "
         f"--out FILE (element size {default_element_size('file', 1.0):g} h), or run at a coarser --scale",
         key=f"bodies[{j}].file")
@@ -145,7 +145,7 @@ def _check_file_element_size(cfg, j, b, hull):
 def remove_inside(fluid: FluidParticles, elements, gap: float) -> FluidParticles:
     """The fluid particles outside every closed body and at least ``gap`` [m] from every element.
 
-    Inside test: generalised winding number > 0.5 (method_notes §4.5).  The
+    Inside test: generalised winding number > 0.5 (Barill et al. 2018).  The
     scenes' gap is ``numerics.body_fill_gap`` x dx (default dx/2, the lattice's
     own half spacing); a relative 1e-6 tolerance keeps a lattice plane that lies
     exactly at the gap from a face (round-off must not decide).

@@ -6,7 +6,7 @@ The channel is read from the run's ``run.json``: the ruled wall from x = 5 m
 (the seed's alpha(t)) to the outlet, which the case files put at the wall's
 end x = 5 + L, and the width of the fluid block.
 
-Plunging-jet height, as measured here (the seed does not define it; method_notes §11 item 6):
+Plunging-jet height, as measured here (the seed does not define it):
 in transversal sections 2 dx thick every 2 dx along the wall, columns 1 dx wide in y; in each
 column the particles sorted by z; an *air gap* is a vertical gap > 2 dx between consecutive
 particles below which there is fluid; a *cavity* (the air under an overturning jet) is an air

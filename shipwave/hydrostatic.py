@@ -1,4 +1,4 @@
-r"""Hydrostatic tank: measurements for the still-water verification (method_notes §7.2, item 2).
+r"""Hydrostatic tank: measurements for the still-water verification (the long still-water test of Antuono et al. 2012).
 
 Reference state: :math:`p=\rho_0 g(H-z)`.  Measured on the final state:
 

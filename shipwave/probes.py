@@ -1,7 +1,7 @@
 """In-run probes: water heights and pressures sampled at the diagnostics cadence into ``probes.csv``.
 
 * ``height`` probe at (x, y): the free-surface elevation by the colour-function
-  level set C = 0.5 (method_notes §8.2; :func:`shipwave.extract.colour.surface_elevation`),
+  level set C = 0.5 (docs/pipeline.md; :func:`shipwave.extract.colour.surface_elevation`),
   with the mirror images of the fluid in the tank walls so that a probe near a
   wall sees a full support.
 * ``pressure`` probe: on a body (the point within dx of a body element) the

@@ -1,4 +1,4 @@
-"""Damped relaxation of the initial particles at rest, before t = 0 (method_notes §4.4 item 2).
+"""Damped relaxation of the initial particles at rest, before t = 0 (docs/validation.md, submerged box).
 
 A cubic-lattice start is not an equilibrium next to boundary-integral walls: the wall term uses
 the continuous ∇γ, the fluid term the discrete Σ_j ∇W_ij V_j, and with the (p_i + p_j) form their

@@ -85,7 +85,7 @@ class Scene:
             "cfl": self.cfl,
             "skin": self.skin,
             "terms": [repr(t) for t in self.pair_terms + self.body_terms],
-            # the alpha term's equivalent kinematic viscosity alpha h c0 / 10 (3D; method_notes §1): with a
+            # the alpha term's equivalent kinematic viscosity alpha h c0 / 10 (3D; Monaghan 2005): with a
             # reference speed U and length L it gives the run's effective Reynolds number U L / nu
             "artificial_viscosity_m2_s": sum(t.kinematic_viscosity(self.constants) for t in self.pair_terms
                                              if hasattr(t, "kinematic_viscosity")),

@@ -154,7 +154,7 @@ class Simulation:
         dt, self.limiter = stable_dt(s.h, s.eos.c0, s.cfl, u_max, a_max)
         dt = min(dt, dt_max)
         self.integrator.finish_step(self.fluid, self.rhs, dt, before_stage=self._check_stage)
-        for walls in (s.walls, getattr(self.rhs, "bodies", None)):  # the safeguards (method_notes §4.5)
+        for walls in (s.walls, getattr(self.rhs, "bodies", None)):  # no-penetration safeguards (docs/architecture.md)
             if walls is not None:
                 self.wall_corrections += walls.enforce_no_penetration(self.fluid.x, self.fluid.v,
                                                                       walls.SAFEGUARD_DX * s.dx)

@@ -1,4 +1,4 @@
-r"""Time-step limits (method_notes §3.2).
+r"""Time-step limits (Antuono et al. 2012; Adami et al. 2012; Sun et al. 2017).
 
 .. math::
     \Delta t=\min\Big(\mathrm{CFL}\,\frac{h}{c_0+|\mathbf u|_{\max}},\;

@@ -1,9 +1,9 @@
-# Hydrostatic tank with a fully submerged box (the first acceptance test of boundary-integral walls,
-# method_notes §4.4 item 3): water depth H = 0.3 m in a 0.3 x 0.3 m tank with mirror walls, a 0.1 m cube
-# whose faces lie half a particle spacing from the lattice planes, centred at (0.15, 0.15, 0.11).
+# Hydrostatic tank with a fully submerged box (the first acceptance test of boundary-integral walls):
+# water depth H = 0.3 m in a 0.3 x 0.3 m tank with mirror walls, a 0.1 m cube whose faces lie half a
+# particle spacing from the lattice planes, centred at (0.15, 0.15, 0.11).
 # Exact solution: p = rho0 g (H - z), vertical force on the box = rho0 g V_box = 9.81 N.
-# Relaxed at rest for 0.5 s (t sqrt(g/H) = 2.9) before t = 0 (method_notes §4.4 item 2: the lattice start
-# is not an equilibrium next to the box); run to t sqrt(g/H) = 30 (t = 5.25 s).
+# Relaxed at rest for 0.5 s (t sqrt(g/H) = 2.9) before t = 0 (the lattice start
+# is not an equilibrium next to the box: docs/validation.md); run to t sqrt(g/H) = 30 (t = 5.25 s).
 
 name: hydrostatic_box
 description: "Hydrostatic tank, H = 0.3 m, with a submerged 0.1 m cube"

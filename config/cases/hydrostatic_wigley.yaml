@@ -1,6 +1,6 @@
 # Hydrostatic tank with a Wigley hull held fixed at its design draft (boundary-integral walls).
 # Hull: L = 1 m, B = 0.186 m, T = 0.063 m (the Alliance ratios of the seed's Table II at numerical scale),
-# closed by a deck lid T/2 above the waterline.  Half domain (method_notes §4.6): the centre plane y = 0
+# closed by a deck lid T/2 above the waterline.  Half domain: the centre plane y = 0
 # is a mirror wall, the hull's elements behind it are dropped and the images of the y > 0 half complete it.
 # Tank 1.26 x 0.189 (half width) m, depth H = 0.126 m = 2 T, midship at x = 0.63 m, design waterline
 # z = 0.126 m = the still-water level; mirror walls on every side but the top.  dx = 0.0105 m = T/6 at

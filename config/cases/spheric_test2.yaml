@@ -1,7 +1,7 @@
 # SPHERIC Test 2 (Kleefsman et al. 2005, J. Comput. Phys. 206:363): a 3D dam break hitting a box.
 # Tank 3.22 x 1 x 1 m (open top); water column 1.228 x 1 x 0.55 m at the x-max end (released at t = 0);
 # box 0.161 x 0.403 x 0.161 m on the floor, its front face (towards the water) at x = 0.8245 m, centred
-# in y.  Probes as in the experiment (TNL-SPH positions, reference_data/tnl-sph/README.txt): wave gauges
+# in y.  Probes as in the experiment (TNL-SPH positions, config/reference/spheric_test2/README.txt): wave gauges
 # H1..H4 at x = 0.496, 0.992, 1.488, 2.638 m (y = 0.5; H1 is the one in the lee of the box, H4 the one in
 # the reservoir -- the experimental file labels these differently, `shipwave compare` matches by position,
 # config/reference/spheric_test2.yaml), pressure sensors P1-P4 on the front face (x = 0.8245, y = 0.471,

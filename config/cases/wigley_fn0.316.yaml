@@ -10,7 +10,7 @@
 # buffer at x = -0.375 and leaves through the outflow buffer at x = 1.75 behind a damping zone
 # (x = 1.25..1.75, 0.8 transverse wavelengths 2 pi Fn^2 L = 0.627) and a lateral damping strip along
 # y = 0.5 (width 0.1): the diverging bow waves reach the side wall only 1.4 L behind the bow, past the stern.
-# Depth 1/3 > half a transverse wavelength (finite-depth dispersion error < 1 %, method_notes §5.4).
+# Depth 1/3 > half a transverse wavelength (finite-depth dispersion error < 1 %: tanh(pi) = 0.996).
 # Start: the hull region packed at rest (packing:), then the stream ramped over 1.6 = 0.5 L/U
 # (U(t) = U sin^2(pi t / 3.2), the frame acceleration applied to the fluid).  The steady pattern fills
 # x < U (t - ramp/2) / 2 behind the bow (ship_reference.md §3.8): the whole hull from t = 7.1 on, so the

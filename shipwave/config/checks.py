@@ -31,11 +31,11 @@ def semantic_problems(d: dict, scale: float) -> list[Problem]:
     return probs
 
 
-#: element size of a body in smoothing lengths, by body kind (method_notes §4.3; the one home of these
-#: numbers).  The square side of a box: 0.5 h, the Shepard-factor error < 6.4e-4.  The longest edge of a
-#: triangulated hull: at most h (sqrt(area) ~ 0.6 edge); by default 0.75 h for the Wigley's regular grid
-#: (sqrt(area) ~ 0.45 h) and 0.5 h for a mesh file refined by edge splitting (irregular triangles), which
-#: is what ``shipwave hull --scene`` meshes to.
+#: element size of a body in smoothing lengths, by body kind (the Shepard-factor errors measured in
+#: docs/validation.md; the one home of these numbers).  The square side of a box: 0.5 h, the Shepard-factor
+#: error 7.1e-4.  The longest edge of a triangulated hull: at most h (sqrt(area) ~ 0.6 edge); by default
+#: 0.75 h for the Wigley's regular grid (sqrt(area) ~ 0.45 h) and 0.5 h for a mesh file refined by edge
+#: splitting (irregular triangles), which is what ``shipwave hull --scene`` meshes to.
 ELEMENT_SIZE_DEFAULT = {"box": 0.5, "wigley": 0.75, "file": 0.5}
 ELEMENT_SIZE_LIMIT = {"box": 0.5, "wigley": 1.0, "file": 1.0}
 
@@ -182,7 +182,7 @@ def _body_problems(d: dict) -> list[Problem]:
         if es is not None and es > limit * (1 + 1e-9):
             out.append(Problem(("bodies", j, "element_size"),
                                f"{show(es)} m is larger than {show(limit)} m ({'0.5 h for box squares' if 'box' in b else 'h for triangle edges'}; "
-                               "method_notes §4.3: the wall terms lose accuracy quickly above that)",
+                               "docs/validation.md: the wall terms lose accuracy quickly above that)",
                                f"use at most {show(limit)} m, or null for the default"))
         if "box" in b:
             lo, hi = b["box"]["min"], b["box"]["max"]

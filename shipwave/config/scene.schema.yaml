@@ -112,7 +112,7 @@ properties:
     default: []
     description: >-
       Fixed solid bodies imposed by boundary integrals over their surface
-      elements (method_notes §4).  Each body is exactly one of: a box, a
+      elements (De Leffe et al. 2009).  Each body is exactly one of: a box, a
       parametric Wigley hull, or a shipwave-hull HDF5 file written by
       `shipwave hull`.  Fluid particles inside a body or closer than dx/2 to it
       are removed from the initial fill.  Optional, default [] (no body: no
@@ -164,7 +164,7 @@ properties:
     description: >-
       Probes sampled during the run at the diagnostics interval and written to
       probes.csv: `height` gives the free-surface elevation above the point's
-      (x, y) by the colour-function level set (method_notes §8.2), `pressure`
+      (x, y) by the colour-function level set (docs/pipeline.md), `pressure`
       the Shepard-interpolated pressure at the point.  Optional, default [].
     x-fix: "give a list of {name: H1, quantity: height|pressure, position: [x, y, z]}"
     items:
@@ -182,7 +182,7 @@ properties:
     additionalProperties: false
     required: [inflow, outflow]
     description: >-
-      Open channel along +x in the body frame (method_notes §5): an inflow
+      Open channel along +x in the body frame (Federico et al. 2012): an inflow
       buffer of lattice particles upstream of inflow.position moving with the
       ramped stream U(t) (hydrostatic pressure and density below the bed +
       depth level), an outflow buffer downstream of outflow.position with
@@ -209,8 +209,8 @@ properties:
             default: null
             description: >-
               Start-up ramp U(t) = U sin^2(pi t / 2T) for t < T, s, >= 0; the
-              frame acceleration dU/dt is applied to the fluid during the ramp
-              (method_notes §5.6).  0 = impulsive: the fluid starts at U.
+              frame acceleration dU/dt is applied to the fluid during the ramp.
+              0 = impulsive: the fluid starts at U.
               Default null: half a flow-through, (outflow.position - inflow.position) / (2 U).
             x-fix: "give a ramp duration in seconds (0 for a fluid starting at U), or null"
             examples: [0.5]
@@ -236,8 +236,8 @@ properties:
               What the outflow particles carry (solver/open_boundaries/outflow.py).
               hydrostatic: the still-water state of the inflow depth, moving with
               U(t) (u = U, p = rho0 g (bed + depth - z)); consistent behind a
-              damping zone, which relaxes the flow to that state (the ship case,
-              method_notes §5.2), and its lower pressure under a deeper outlet flow
+              damping zone, which relaxes the flow to that state (the ship case;
+              docs/validation.md), and its lower pressure under a deeper outlet flow
               draws that flow out.  free: the state of the fluid crossing the
               outlet, extrapolated every step with zero normal gradient through
               nodes mirrored into the fluid (Tafuni et al. 2018; density less its
@@ -256,7 +256,7 @@ properties:
         description: >-
           Damping zone [outflow.position - length, outflow.position] relaxing
           (u - U) and (rho - rho_hydrostatic) by (1 - dt sigma_max xi^2)
-          each step (method_notes §5.3).  Optional; default {} = every key's
+          each step (the DualSPHysics damping law on the perturbation).  Optional; default {} = every key's
           default.
         x-fix: "give {length: L, sigma_max: S, relax_density: true, lateral_width: W}"
         properties:
@@ -285,7 +285,7 @@ properties:
               Width, m, >= 0, of damping strips along the side walls (domain y min
               and y max) over the whole channel, with the same law across the strip
               (xi = distance into the strip / width, 1 at the wall), the same
-              sigma_max and relax_density (method_notes §5.3-5.4: where the Kelvin
+              sigma_max and relax_density (where the Kelvin
               wedge, 19.47 deg, reaches the side wall).  Default 0: none.
             x-fix: "give a width in metres smaller than the channel's half-width (0 for none)"
           lateral_sides:
@@ -303,7 +303,7 @@ properties:
     required: [duration]
     description: >-
       Damped relaxation of the initial particles at rest before t = 0
-      (method_notes §4.4 item 2): every term and boundary of the scene on,
+      (docs/validation.md, submerged box): every term and boundary of the scene on,
       the velocities multiplied by exp(-dt/damping_time) after each step, for
       `duration` seconds; the relaxed particles are the run's initial state
       (run.json records the relaxation).  Use it for boundary-integral walls,
@@ -525,7 +525,7 @@ properties:
         description: >-
           Pressure gradient next to bodies: symmetric ((p_j + p_i), the seed's
           form; its discrete/continuous Shepard mismatch leaves ~0.05 (H/h) g at
-          rest on a lattice, method_notes §4.4, but the particles settle and it
+          rest on a lattice (0.51 g next to a box, docs/validation.md), but the particles settle and it
           survives impacts) or difference ((p_j - p_i), 13x smaller force at
           rest but no restoring force on the wall layer: it drifts in still water
           and blew up at the SPHERIC Test 2 impact; docs/validation.md).  Default

@@ -1,4 +1,4 @@
-r"""Colour-function level set: the free-surface elevation on vertical columns (method_notes §8.2).
+r"""Colour-function level set: the free-surface elevation on vertical columns (docs/pipeline.md).
 
 .. math::
     C(\mathbf x) = \sum_j V_j\, W(\mathbf x - \mathbf r_j;\, h), \qquad V_j = m_j/\rho_j ,

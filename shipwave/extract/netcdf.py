@@ -1,4 +1,4 @@
-"""CF-1.11 NetCDF files of the free-surface products (recipes: shared guides, ecosystem.md §3).
+"""CF-1.11 NetCDF files of the free-surface products.
 
 Four files per run, each passing ``compliance-checker --test=cf:1.11``:
 
@@ -42,7 +42,7 @@ def _xy_attrs(axis):
 
 def _eta_attrs(long_name):
     return {"units": "m", "standard_name": STANDARD_NAME, "long_name": long_name,
-            "comment": "C = 0.5 level of the SPH colour function (method_notes 8.2); "
+            "comment": "C = 0.5 level of the SPH colour function C = sum_j V_j W(x - r_j); "
                        "reference datum: z = 0 of the scene frame (the tank floor in the tank scenes)"}
 
 

@@ -234,7 +234,7 @@ def _guard_count(area, E, what):
     if n > MAX_ELEMENTS:
         raise HullError("option --element-size", f"{E:g} m would make about {n:.3g} elements for the {what} "
                                                  f"(more than {MAX_ELEMENTS:.0e})",
-                        "give a larger --element-size (0.5 h of the run is enough, method_notes 4.3)")
+                        "give a larger --element-size (0.5 h of the run is enough, docs/validation.md)")
 
 
 def _hydro(V, F, zw, rotate_z, submerged, subject, baseline=None):

@@ -4,8 +4,8 @@ Element k is triangle k of the processed mesh: centroid
 :math:`\\mathbf r_k=(\\mathbf a+\\mathbf b+\\mathbf c)/3`, area
 :math:`S_k=\\tfrac12|(\\mathbf b-\\mathbf a)\\times(\\mathbf c-\\mathbf a)|` and unit normal
 :math:`\\mathbf n_k=(\\mathbf b-\\mathbf a)\\times(\\mathbf c-\\mathbf a)/(2S_k)` (right-hand rule on
-the face's vertex order), pointing into the fluid (out of the body). Seed §II.B / §IV.B,
-method_notes §4.2. All lengths in metres.
+the face's vertex order), pointing into the fluid (out of the body). Seed §II.B / §IV.B;
+De Leffe et al. 2009. All lengths in metres.
 """
 from __future__ import annotations
 

@@ -12,7 +12,7 @@ positions them.
   :math:`C_b=4/9`. Above the waterline the formula narrows the hull again, so the sides
   are continued *vertically* (:math:`y=\\pm\\tfrac B2(1-(2x/L)^2)`) up to a deck lid at
   :math:`z=f` (freeboard), which makes the body watertight for the solver's solid-angle
-  and containment tests (method_notes §4.5: "close the hull with a lid").
+  and containment tests (the generalised winding number of Barill et al. 2018).
 * **Box** ``[lo, hi]``: six structured faces; optional extra node planes in z (the
   waterline) so no element straddles them.
 * **Ruled wall** of the seed §III: :math:`S(t,u)=u\\,\\alpha(t)+(1-u)\\,\\beta(t)`,

@@ -1,10 +1,11 @@
-r"""Boundary-integral (normal-flux) walls from surface elements (method_notes §4.2-4.5; De Leffe et al. 2009).
+r"""Boundary-integral (normal-flux) walls from surface elements (De Leffe et al. 2009; Ferrand et al. 2013).
 
 For a fluid particle :math:`i` near a body the kernel support is truncated by
 the wall.  With elements :math:`s` (centroid :math:`\mathbf r_s`, area
 :math:`S_s`, normal :math:`\mathbf n_s` into the fluid) within :math:`R=3h`:
 
-* **Shepard factor** (element-wise divergence theorem, method_notes §4.3b):
+* **Shepard factor** (element-wise divergence theorem, this project's derivation: :math:`\mathbf x\,G(|\mathbf x|)`
+  has divergence :math:`W`; tested in ``tests/unit/solver/test_boundary_integrals.py``):
 
   .. math:: 1-\gamma_i=\sum_s\Big[G(|\mathbf r_s-\mathbf r_i|)\,(\mathbf r_s-\mathbf r_i)\cdot\mathbf n_sS_s
             +\frac{\Omega_s(\mathbf r_i)}{4\pi}\Big],\qquad G(r)=\frac{1}{r^3}\int_0^r s^2W(s)\,ds,
@@ -26,7 +27,7 @@ The force the fluid's discrete momentum balance puts on a body, the *reaction* t
 is :mod:`solver.rhs.body_reaction`.
 
 Mirror images of elements (a body within reach of a mirror plane) take the wall pressure of the element
-they mirror, offset hydrostatically as a mirror ghost's pressure is (method_notes §4.6): interpolated
+they mirror, offset hydrostatically as a mirror ghost's pressure is (Marrone et al. 2011): interpolated
 themselves they would miss the particle rows beyond the ghost layer (the ghosts reach R from the
 plane, an image element needs rows up to R beyond itself).
 """
@@ -218,10 +219,10 @@ class BoundaryIntegralWalls:
     reach : float
         Search radius R + skin [m] of the neighbour tables.
     pressure_form : "symmetric" or "difference"
-        (p_j + p_i) form of the seed, or the (p_j - p_i) fallback of method_notes §4.4.
+        (p_j + p_i) form of the seed, or the (p_j - p_i) difference form (zeroth-order consistent; docs/validation.md).
     """
 
-    #: the safeguard's distance d_min in particle spacings (method_notes §4.5: d_min = 0.3 dx)
+    #: the safeguard's distance d_min in particle spacings (d_min = 0.3 dx, AQUAgpusph's elastic-bounce threshold)
     SAFEGUARD_DX = 0.3
 
     def __init__(self, elements, kernel, h, gravity, rho0, mirror_walls=None, reach=None, pressure_form="symmetric"):
@@ -238,7 +239,7 @@ class BoundaryIntegralWalls:
         e = self.elements
         self._images = np.nonzero(e.source >= 0)[0]
         # the bodies' own elements come first (with_mirror_images): only they are interpolated; an image's
-        # pressure is its source's, shifted hydrostatically like a mirror ghost's (method_notes §4.6): its
+        # pressure is its source's, shifted hydrostatically like a mirror ghost's (Marrone et al. 2011): its
         # own Shepard sum would miss the rows beyond the ghost layer
         self._n_own = int(self._images[0]) if self._images.size else e.n
         assert self._images.size == e.n - self._n_own, "mirror images must follow the bodies' own elements"
@@ -290,7 +291,7 @@ class BoundaryIntegralWalls:
         return out
 
     def enforce_no_penetration(self, x, v, d_min) -> int:
-        """Safeguard after a step (method_notes §4.5): inside an element's footprint, a particle closer than
+        """Safeguard after a step (docs/architecture.md): inside an element's footprint, a particle closer than
         ``d_min`` moving towards the wall loses its normal velocity; one found behind the element (up to
         ``d_min`` deep) is mirrored back in front of it.  Returns the number of corrections.
 

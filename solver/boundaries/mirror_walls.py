@@ -1,4 +1,4 @@
-r"""Planar free-slip walls by mirror ghost particles (method_notes §4.6; Marrone et al. 2011).
+r"""Planar free-slip walls by mirror ghost particles (Marrone et al. 2011).
 
 Every fluid particle closer than the search radius to a wall plane gets a ghost
 at its mirror image; next to an edge or a corner the image is mirrored again
@@ -160,7 +160,7 @@ class MirrorWalls:
         Acceleration used for the hydrostatic pressure extrapolation [m/s^2].
     """
 
-    #: the safeguard's distance d_min in particle spacings (method_notes §4.5): a quarter spacing
+    #: the safeguard's distance d_min in particle spacings (docs/architecture.md, Walls): a quarter spacing
     SAFEGUARD_DX = 0.25
 
     def __init__(self, planes, gravity):
@@ -192,7 +192,7 @@ class MirrorWalls:
         _update_ghost_gradient(self.parent, self.code, offset, self.g, 1.0 / c0**2, rho, grad)
 
     def enforce_no_penetration(self, x: np.ndarray, v: np.ndarray, d_min: float) -> int:
-        """Safeguard applied once per step (method_notes §4.5, AQUAgpusph's elastic bounce with
+        """Safeguard applied once per step (like AQUAgpusph's elastic bounce with
         restitution 0): the kernel-gradient repulsion of a ghost vanishes as a particle reaches the
         wall (grad W -> 0 as r -> 0) and near the free-surface tip the pressure is ~0, so a particle
         sliding along the floor can cross it.  Particles within ``d_min`` moving towards a wall lose

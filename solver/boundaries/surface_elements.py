@@ -3,7 +3,7 @@ r"""Solid bodies as lists of surface elements: centroid, area, unit normal into 
 This is how the seed hands a CAD hull to the solver (seed §II.A; De Leffe et
 al. 2009).  The module holds the element set and its pure geometry:
 
-* the **solid angle** of a square patch (method_notes §4.3b): an element of area
+* the **solid angle** of a square patch (exact for a rectangle): an element of area
   :math:`S` is taken as a square of side :math:`a=\sqrt S` centred at its
   centroid in the plane normal to :math:`\mathbf n`; seen from a point at height
   :math:`d=(\mathbf r-\mathbf r_s)\cdot\mathbf n` whose foot has in-plane corner
@@ -15,7 +15,7 @@ al. 2009).  The module holds the element set and its pure geometry:
   signed positive on the side the normal points to;
 * the **generalised winding number** :math:`w(\mathbf x)=-\frac1{4\pi}\sum_s\Omega_s(\mathbf x)`
   (1 inside a closed body, 0 outside) that removes the initial fluid particles
-  inside bodies (method_notes §4.5);
+  inside bodies (Barill et al. 2018);
 * **mirror images** of the elements near the planar mirror walls, so that a
   body touching a tank wall (SPHERIC Test 2's box on the floor) is seen whole by
   the ghosts' side of the kernel support; elements lying on a mirror plane and
@@ -206,8 +206,8 @@ class SurfaceElements:
         Elements lying on a mirror plane and facing it are dropped first: there
         the body and its image form one solid without an inner face.  Elements
         behind a mirror plane (outside the fluid's side) are dropped too: a hull
-        cut by a symmetry plane (the centre plane y = 0 of a half domain,
-        method_notes §4.6) is completed by the images of its fluid-side half,
+        cut by a symmetry plane (the centre plane y = 0 of a half domain, a
+        mirror wall) is completed by the images of its fluid-side half,
         so the far half would be counted twice.
         """
         if walls is None:

@@ -5,7 +5,8 @@ r"""Truncated-and-shifted Gaussian kernel, support :math:`3h` (the INSEAN defaul
     \nabla_i W_{ij} = -\frac{2\sigma}{h^5} e^{-q^2}\,\mathbf r_{ij},
 
 with :math:`\sigma = 1/(\pi^{3/2}\,\mathrm{erf}\,3 - 42\pi e^{-9})` so that the
-truncated, shifted kernel integrates to one exactly (method_notes §1.2).  The
+truncated, shifted kernel integrates to one exactly
+(:math:`\int_0^3 4\pi q^2(e^{-q^2}-e^{-9})\,dq=\pi^{3/2}\mathrm{erf}\,3-42\pi e^{-9}`).  The
 shift makes :math:`W` continuous at the cut-off; the gradient keeps a jump of
 :math:`6e^{-9}\sigma` there, which is negligible.  At :math:`h/\Delta x=1.33`
 the support holds 251 lattice neighbours (266 in the continuum estimate).

@@ -7,7 +7,7 @@ r"""Wendland C2 kernel in 3D, support :math:`2h` (Wendland 1995).
 
 Note the different support: at equal :math:`h/\Delta x` it has about a third of
 the Gaussian's neighbours; for the same physical smoothing use
-:math:`h_{WC2}\approx 1.36\,h_{Gauss}` (method_notes §1.3).
+:math:`h_{WC2}\approx 1.36\,h_{Gauss}` (equal second moments :math:`\int q^2w\,dV` of the two kernels).
 """
 import math
 

@@ -1,4 +1,4 @@
-"""Open boundaries for channel flows in the ship frame (method_notes §5; seed §III).
+"""Open boundaries for channel flows in the ship frame (Federico et al. 2012; Tafuni et al. 2018; seed §III).
 
 An inflow buffer of lattice particles moving with the ramped stream, an
 outflow buffer with deletion (hydrostatic still-water state, or free: the fluid's state

@@ -1,4 +1,4 @@
-r"""Inflow and outflow buffer zones (method_notes §5.1-5.2; Federico et al. 2012, extended to 3D).
+r"""Inflow and outflow buffer zones (Federico et al. 2012, extended to 3D; Tafuni et al. 2018).
 
 Buffer particles are *imposed* rows: they enter the sums of the fluid
 particles but their equations are not integrated.  Both buffers move with the
@@ -12,7 +12,7 @@ Pressure and density are hydrostatic below the still-water level
 
 with the renormalised density gradient of that field,
 :math:`\langle\nabla\rho\rangle^L=\rho_0\mathbf g/c_0^2`, so the delta-term of
-the fluid next to a buffer stays hydrostatically neutral (method_notes §0, property 3).
+the fluid next to a buffer stays hydrostatically neutral (Antuono et al. 2010, 2012).
 
 * **Inflow** :math:`x\in[x_{in}-L_b,x_{in}]`: lattice planes of spacing dx on the fluid's
   (y, z) lattice.  A particle past :math:`x_{in}` becomes fluid (current position,

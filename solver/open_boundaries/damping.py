@@ -1,4 +1,4 @@
-r"""Damping (absorbing) zone before the outlet (method_notes §5.3).
+r"""Damping (absorbing) zone before the outlet (the DualSPHysics damping law on the perturbation).
 
 Over :math:`x\in[x_d,x_{out}]` the *perturbation* of the uniform stream is
 relaxed once per step:
@@ -13,8 +13,8 @@ and, optionally, the density towards the hydrostatic still-water value
 perturbation.  Defaults (scene translation): length one transverse wavelength
 :math:`\lambda_T=2\pi U_\infty^2/g`, :math:`\sigma_{\max}=3g/U_\infty` [1/s].
 
-:class:`LateralDampingZone` is the same law in a strip along a side wall (method_notes §5.3-5.4:
-where the Kelvin wedge, half-angle 19.47 deg, reaches the side wall before the outlet):
+:class:`LateralDampingZone` is the same law in a strip along a side wall (where
+the Kelvin wedge, half-angle 19.47 deg = arcsin 1/3, reaches the side wall before the outlet):
 :math:`\xi=|y-y_d|/w` over the strip of width :math:`w` from :math:`y_d` to the wall.
 Both classes run the one loop :func:`_damp` along their axis.
 """

@@ -1,4 +1,4 @@
-r"""The two outflow buffers: what the particles past the outlet plane carry (method_notes §5.1-5.2).
+r"""The two outflow buffers: what the particles past the outlet plane carry (Federico et al. 2012; Tafuni et al. 2018).
 
 Both buffers take the fluid particles that cross :math:`x_{out}` (their position, mass and id),
 give the fluid next to the outlet their rows as imposed (never integrated) neighbours, and
@@ -11,7 +11,7 @@ scene's ``open_boundaries.outflow.mode`` picks the class; the other one's code n
   .. math:: \mathbf u_b=U_\infty(t)\hat{\mathbf x},\qquad
             \rho_b=\rho_0+\rho_0|g|(z_s-z_b)/c_0^2,\quad z_s=z_{bed}+H_{in}.
 
-  Consistent behind a damping zone (the ship case, method_notes §5.2), which has already
+  Consistent behind a damping zone (the ship case; measured in docs/validation.md), which has already
   relaxed the flow to this state.  Where the outlet flow is deeper than :math:`H_{in}` its
   lower pressure draws the flow out (a drawdown): in Break1, whose throat at the outlet is
   choked, that holds the outflow at the critical discharge (docs/validation.md).

@@ -7,7 +7,7 @@ has one row per fluid particle only, so the passes of
 At every stage the buffer rows get their imposed state at the stage time
 (:class:`~.channel.OpenBoundaries`), their own mirror ghosts (bed and side walls)
 follow, and the Gravity term's x slot carries the frame acceleration
-:math:`\\dot U_\\infty(t)` of the start-up ramp (method_notes §5.6; a uniform body
+:math:`\\dot U_\\infty(t)` of the start-up ramp (a uniform body
 force, so it is the effective gravity of the accelerating frame).
 
 The base class's fluid ghosts keep the offset ``n_fluid`` so its pass-1 ghost

@@ -1,6 +1,6 @@
 """The time loop of an open channel: :class:`~solver.simulation.Simulation` plus the buffers' upkeep.
 
-Per step (method_notes §10): at a rebuild -- and only then, so tables and RK
+Per step: at a rebuild -- and only then, so tables and RK
 buffers stay consistent -- the particle-count changes of
 :meth:`~.channel.OpenBoundaries.update` (outlet crossing, inlet crossing, new
 inflow planes, deletions), then the usual sort and rebuild; RK4 with the

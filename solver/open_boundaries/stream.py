@@ -1,6 +1,6 @@
 r"""The imposed stream of an open channel: :math:`U_\infty(t)=U_\infty f(t)` with a smooth start-up ramp.
 
-Ramp (method_notes §5.6): :math:`f(t)=\sin^2\!\big(\tfrac{\pi t}{2T}\big)` for :math:`t<T`, 1 after, so
+Ramp (no impulsive start): :math:`f(t)=\sin^2\!\big(\tfrac{\pi t}{2T}\big)` for :math:`t<T`, 1 after, so
 :math:`\dot U` is continuous and vanishes at both ends of the ramp:
 
 .. math::

@@ -1,6 +1,6 @@
 r"""Pass 2 with boundary-integral walls: the renormalised divergence and pressure gradient.
 
-Near a body (method_notes §4.2), with :math:`\gamma_i` and the element sums of
+Near a body (De Leffe et al. 2009; Ferrand et al. 2013), with :math:`\gamma_i` and the element sums of
 :func:`solver.boundaries.boundary_integrals.make_element_sums` and a fixed wall
 (:math:`\mathbf u_s=0`):
 
@@ -16,7 +16,7 @@ The scene's pair terms come in two fused groups: those renormalised by
 the others (δ and α terms: no wall contribution, not renormalised).
 
 ``difference_form=True`` uses :math:`(p_j-p_i)` and :math:`(p_s-p_i)` instead
-(method_notes §4.4 fallback): it equals the symmetric form plus
+(the zeroth-order consistent fallback): it equals the symmetric form plus
 :math:`2p_i\boldsymbol\epsilon_i/(\rho_i\gamma_i)` with the discrete mismatch
 :math:`\boldsymbol\epsilon_i=\sum_j\nabla_iW_{ij}V_j-\sum_sW_{is}S_s\mathbf n_s`, so it
 removes the spurious lattice force at depth.  It is blended in with

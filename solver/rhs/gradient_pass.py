@@ -5,7 +5,7 @@ r"""Pass 1: the renormalisation matrix and the renormalised density gradient.
                 = -\sum_j F_{ij} V_j\,\mathbf r_{ij}\otimes\mathbf r_{ij},\qquad
     \langle\nabla\rho\rangle^L_i = \mathbf B_i^{-1}\sum_j(\rho_j-\rho_i)\nabla_iW_{ij}V_j
 
-(Antuono et al. 2010; method_notes §2).  :math:`\mathbf B_i` is symmetric, so
+(Antuono et al. 2010).  :math:`\mathbf B_i` is symmetric, so
 its inverse and smallest eigenvalue :math:`\lambda_i` are closed-form.  Where
 :math:`\mathbf B_i` is ill-conditioned (:math:`\lambda_i<\lambda_{\min}`:
 spray, thin sheets, isolated particles) the gradient is set to zero, which

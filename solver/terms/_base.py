@@ -22,7 +22,7 @@ class PairTerm:
 
     n_params = 0
     needs_gradient = False
-    #: divided by the wall Shepard factor gamma_i next to boundary-integral walls (method_notes §4.2)
+    #: divided by the wall Shepard factor gamma_i next to boundary-integral walls (Ferrand et al. 2013)
     shepard_renormalised = False
 
     def param_values(self, c: Constants):

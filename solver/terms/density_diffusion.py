@@ -1,4 +1,4 @@
-r"""Numerical density diffusion of delta-SPH (seed §II.A; method_notes §0, §2).
+r"""Numerical density diffusion of delta-SPH (seed §II.A; Antuono et al. 2010; Marrone et al. 2011).
 
 .. math::
     \left.\frac{D\rho_i}{Dt}\right|_{\delta} = \delta h c_0 \sum_j \boldsymbol\psi_{ij}\cdot\nabla_i W_{ij} V_j,

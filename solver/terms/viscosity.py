@@ -6,7 +6,7 @@ r"""Artificial viscosity of delta-SPH (seed §II.A; Monaghan 1992 form).
     \pi_{ij} = \frac{(\mathbf u_j-\mathbf u_i)\cdot\mathbf r_{ji}}{|\mathbf r_{ji}|^2}
 
 Equivalent kinematic viscosity :math:`\nu = \alpha h c_0/10` in 3D
-(method_notes §0.4).  Pair force times :math:`m_i` is antisymmetric.
+(Monaghan 2005; Antuono et al. 2012).  Pair force times :math:`m_i` is antisymmetric.
 """
 from dataclasses import dataclass
 
