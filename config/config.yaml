@@ -51,7 +51,7 @@ cases:
       resistance: {kind: resistance, fn: 0.316}
       pattern: {kind: wave-pattern, fn: 0.316}
 
-  break1:              # seed Table I (breaking wave on a flared channel wall), open-channel cases of issue 5
+  break1:              # seed Table I (breaking wave on a flared channel wall), open-channel cases
     enabled: false
     pending_reason: "open-channel case of issue 5; Table I size (4e6 particles) is a cluster run"
     scene: config/cases/break1.yaml

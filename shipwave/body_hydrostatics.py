@@ -1,4 +1,4 @@
-r"""Still water around fixed bodies: measurements from a run folder (issue 3 acceptance).
+r"""Still water around fixed bodies: measurements from a run folder (the acceptance of boundary-integral walls).
 
 Reference state :math:`p=\rho_0g(z_w-z)` (:math:`z_w` the still-water level).
 From ``diagnostics.csv``: the vertical pressure force on each body against

@@ -1,5 +1,5 @@
 r"""Open channels: the ``open_boundaries:`` key of a scene file -> :class:`solver.open_boundaries.OpenChannelScene`,
-and the acceptance measurements of the uniform open-channel flow (issue 5).
+and the acceptance measurements of the uniform open-channel flow.
 
 Translation rules (the defaults are documented in the schema):
 
@@ -261,7 +261,7 @@ class UniformFlowProbe:
         }
 
 
-#: acceptance thresholds of issue 5 (uniform open-channel flow)
+#: acceptance thresholds of the uniform open-channel flow (docs/validation.md)
 THRESHOLDS = {
     "surface_level_max_dev_over_depth": 0.01,
     "mean_velocity_over_U": 0.01,  # |value - 1|

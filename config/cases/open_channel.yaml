@@ -1,4 +1,4 @@
-# Uniform open-channel flow (issue 5 acceptance): a stream U enters through an inflow buffer,
+# Uniform open-channel flow (acceptance case of the open boundaries): a stream U enters through an inflow buffer,
 # runs over a flat free-slip bed between free-slip side walls (no body) and leaves through a
 # damping zone and an outflow buffer.  The exact solution is the uniform stream at depth H with
 # hydrostatic pressure; validation/open_channel/run.py measures how close the run stays to it.

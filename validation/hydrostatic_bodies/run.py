@@ -29,7 +29,7 @@ CASES = {
     # the same hull in a tank 4 T deep (no floor within reach of the keel), filled with gap 0
     "wigley_deep": ("hydrostatic_wigley_deep.yaml", 0.252, {"hull": 0.5 * 4.0 / 9.0 * 1.0 * 0.186 * 0.063}),
 }
-TARGET = 0.02  # issue 3: pressure at the elements and vertical force within 2 %
+TARGET = 0.02  # acceptance of boundary-integral walls: pressure at the elements and vertical force within 2 %
 
 
 def _complete(run_dir):
