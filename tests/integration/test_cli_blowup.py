@@ -15,12 +15,14 @@ import numpy as np
 import pytest
 
 NO_XMAX_WALLS = "walls=[{axis: x, side: min}, {axis: y, side: min}, {axis: y, side: max}, {axis: z, side: min}]"
+#: ``step``: the step each scenario stops at (measured; the run is deterministic)
 SCENARIOS = {
-    "c0": dict(sets=["physics.c0=0.5"], t_end=0.02, cause="|rho - rho0|/rho0", bound="0.2", initial=True),
+    "c0": dict(sets=["physics.c0=0.5"], t_end=0.02, cause="|rho - rho0|/rho0", bound="0.2", initial=True,
+               step=0),
     "bound": dict(sets=["numerics.density_bound=0.006"], t_end=0.05, cause="|rho - rho0|/rho0",
-                  bound="0.006"),
+                  bound="0.006", step=18),
     "domain": dict(sets=[NO_XMAX_WALLS, "domain.max=[0.102, 0.02, 0.3]"], t_end=0.1,
-                   cause="particles left the domain", bound=None),
+                   cause="particles left the domain", bound=None, step=28),
 }
 
 
@@ -73,11 +75,15 @@ def test_message_names_step_time_particles_cause(blowup, parsed):
     assert f"shipwave: run failed: {parsed.message} (details in {run_json})" in err
 
 
-def test_scene_warning_for_low_c0(blowup):
-    if blowup.name != "c0":
-        pytest.skip("only the low-c0 scene is suspicious at load time")
+def test_scene_warning_only_for_low_c0(blowup):
+    """Only the low-c0 scene is suspicious at load time: it warns, the other two do not."""
     texts = [str(w.message) for w in blowup.warnings]
-    assert any("physics.c0" in t and "0.5" in t for t in texts), texts
+    warned = any("physics.c0" in t and "0.5" in t for t in texts)
+    assert warned == (blowup.name == "c0"), texts
+
+
+def test_each_scenario_stops_at_its_step(blowup, parsed):
+    assert parsed.step == blowup.spec["step"], blowup.stderr
 
 
 def test_run_json_failed(blowup, parsed):
@@ -114,21 +120,11 @@ def test_last_good_snapshot(blowup, parsed, helpers):
         d["max_density_deviation"][-1], rel=1e-12)
 
 
-def test_last_good_is_initial_state_after_first_step_failure(blowup, parsed, helpers):
-    if parsed.step != 1:
-        pytest.skip("the run failed after step 1")
-    out = blowup.out
-    a = helpers.check_snapshot(out / "snapshots" / "last_good_00000000.h5")
-    b = helpers.check_snapshot(out / "snapshots" / "particles_00000000.h5")
-    for k in helpers.SNAPSHOT_FIELDS:
-        assert np.array_equal(a[k], b[k]), k
-    assert a["time"] == b["time"] == 0.0
-
-
 def test_last_good_passes_the_guard(blowup, parsed, helpers):
     """The domain-exit run fails mid-way: its last good state must satisfy the guard."""
-    if blowup.spec.get("initial"):
-        pytest.skip("the c0 scene violates the density bound at t = 0")
+    if blowup.spec.get("initial"):  # the c0 scene violates the density bound at t = 0: no good state
+        assert not list((blowup.out / "snapshots").glob("last_good_*.h5"))
+        return
     from shipwave.config import load_scene, parse_override
     from shipwave.scenes import build_scene
     from solver.guard import check_state

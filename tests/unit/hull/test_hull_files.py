@@ -66,14 +66,12 @@ def test_transforms_scale_rotate_translate(tmp_path):
     assert (a["length_wl"], a["beam_wl"]) == pytest.approx((2.0, 0.5), rel=1e-6)
 
 
-DTMB = Path(__file__).resolve().parents[4] / "shared" / "reference_data" / "ships" / "dtmb5415" / \
-    "dtmb5415_fullscale_NavalToolbox.stl"
+DTMB = Path(__file__).resolve().parents[2] / "data" / "dtmb5415" / "dtmb5415_fullscale_NavalToolbox.stl"
 
 
-@pytest.mark.skipif(not DTMB.is_file(), reason="shared reference data not present")
 def test_dtmb5415_against_navaltoolbox_hydrostatics():
-    # independent reference (shared/reference_data/ships/dtmb5415/README.txt): NavalToolbox's
-    # test of this STL at draft 6.15 m above the baseline z = 0 (the sonar dome reaches z = -3.02)
+    # independent reference (tests/data/dtmb5415/README.txt): NavalToolbox's test of this STL at
+    # draft 6.15 m above the baseline z = 0 (the sonar dome reaches z = -3.02)
     el = make_body("file", path=DTMB, element_size=50.0, waterline=6.15, baseline=0.0)
     a = el.attrs
     assert "merged" in a["repairs"] and "inverted" not in a["repairs"]
