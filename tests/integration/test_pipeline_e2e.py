@@ -37,9 +37,9 @@ def test_every_stage_output_exists_and_parses(campaign):
         assert bench[0].split("\t")[0] == "s" and float(bench[1].split("\t")[0]) > 0
         assert (base / "logs" / "run.log").exists()
     hyd = json.loads((work / "results/hydrostatic_tank/4/compare/still_water/metrics.json").read_text())
-    assert hyd["kind"] == "hydrostatic" and abs(hyd["bottom_pressure_rel_error"]) < 0.2
-    # the level-set surface of the still tank is its depth (0.2 m) within a tenth of dx = 0.04 m
-    assert abs(hyd["level_set_error_dx"]) < 0.1
+    # measured 0.0079 (the campaign's own 1 % target) and -0.0005 dx at dx = 0.04 m, t = 0.05 s
+    assert hyd["kind"] == "hydrostatic" and abs(hyd["bottom_pressure_rel_error"]) < 0.01
+    assert abs(hyd["level_set_error_dx"]) < 0.01
     front = json.loads((work / "results/dam_break_quasi2d/4/compare/front/metrics.json").read_text())
     assert front["kind"] == "front" and len(front["front_t_s"]) == 5
     with xr.open_dataset(work / "results/dam_break_quasi2d/4/extract/eta_probes.nc", decode_times=False) as ds:

@@ -51,7 +51,8 @@ def test_front_close_to_martin_moyce(default_run):
     _, _, fr = default_run
     err = front_error(fr[:, 0], fr[:, 1], A, z_max=5.0)
     assert err["n_points"] >= 10
-    assert err["rms_Z"] < 0.6  # column widths; coarse (a/dx = 10); the resolution study is in validation/
+    # column widths; measured 0.371 at a/dx = 10 (coarse; the resolution study is in validation/)
+    assert err["rms_Z"] < 0.45
 
 
 @pytest.mark.parametrize("cfl", [1.0, 2.0])
