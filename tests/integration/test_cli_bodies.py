@@ -86,3 +86,22 @@ def test_relaxing_a_fluid_that_is_not_at_rest_warns(tmp_path, helpers):
                            "--set", "run.snapshot_interval=0.01"], out)
     assert res.code == 0, res.stderr
     assert "key 'relaxation'" in res.stderr and "not near a balance of forces" in res.stderr
+
+
+def test_submerged_box_carries_its_buoyancy(tmp_path, helpers):
+    """A non-zero expected force through the CLI: the 0.1 m cube under 0.14 m of still water (the case's
+    relaxed start, dx = 0.02 m) carries its buoyancy rho0 g V = 9.81 N upwards.  Measured: the pressure
+    integral 9.818-9.820 N (+0.10 %), the momentum balance 9.870-9.873 N (+0.65 %), and no sideways force
+    (|F_x|, |F_y| < 1e-13 N: the scene is symmetric)."""
+    out = tmp_path / "box"
+    res = helpers.run_cli(["run", ROOT / "config" / "cases" / "hydrostatic_box.yaml", "--out", out,
+                           "--t-end", "0.02", "--quiet", "--set", "run.diagnostics_interval=0.01"], out)
+    assert res.code == 0, res.stderr
+    d = read_diagnostics(out / "diagnostics.csv")
+    buoyancy = 1000.0 * 9.81 * 0.1**3
+    assert len(d["time"]) == 3
+    np.testing.assert_allclose(d["force_box_z"], buoyancy, rtol=2e-3)
+    np.testing.assert_allclose(d["reaction_box_z"], buoyancy, rtol=1.3e-2)
+    assert np.all(d["reaction_box_z"] > buoyancy)  # the measured bias has a sign: a change of it shows here
+    for c in ("force_box_x", "force_box_y", "reaction_box_x", "reaction_box_y"):
+        assert np.abs(d[c]).max() < 1e-10, c
