@@ -1,6 +1,7 @@
 # The seed's Test4 (Table III): the Alliance-ratio Wigley hull fixed at its design draft in a uniform stream at
 # Fn = 0.328 on the seed's small domain.  The Alliance's lines are not public: a Wigley hull with its ratios
-# (L = 1, B = 0.186, T = 0.063, Cb = 4/9, displacement within 1 % of the Alliance's; ship_reference.md §4)
+# (L = 1, B = 0.186, T = 0.063, Cb = 4/9, displacement 0.00521 L^3, within 1 % of the Alliance's 2849 m^3 /
+# (82 m)^3 = 0.00517 from its published Lpp 82 m and 2920 t)
 # stands in for it.  Non-dimensional: L = 1, g = 1, rho0 = 1, so U = 0.328 and times are in sqrt(L/g).
 #
 # Ship frame (seed §V): origin at the forward perpendicular on the still-water level, x downstream (bow at
@@ -14,7 +15,8 @@
 # waves), so the outflow buffer is the outlet condition and, as the seed notes, it deforms the pattern near
 # the stern.  A damping strip of 0.1 L along y = 0.8 absorbs the start-up waves (the Kelvin wedge reaches
 # y = 0.35 at the stern only).  Start: the hull region packed at rest, the stream ramped over 1.5 (~0.5 L/U).
-# The steady pattern fills x < U (t - ramp/2) / 2 = 0.70 at t = 5 (ship_reference.md §3.8): time mean over
+# The steady pattern fills x < U (t - ramp/2) / 2 = 0.70 at t = 5 (energy at U - c_g = U/2, derived in
+# shipwave/analysis/wave_pattern.py): time mean over
 # t = 4..5.
 #
 # Scales (--scale S multiplies dx; depth, width and length are whole numbers of dx for S = 1, 2, 4, 8):

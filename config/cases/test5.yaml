@@ -1,7 +1,8 @@
 # The seed's Test5 (Table III): the Alliance-ratio Wigley hull fixed at its design draft in a uniform stream at
 # Fn = 0.328 on the seed's large domain (its Fig. 13, the global wave pattern).  The Alliance's lines are not
 # public: a Wigley hull with its ratios (L = 1, B = 0.186, T = 0.063, Cb = 4/9, displacement within 1 % of the
-# Alliance's; ship_reference.md §4) stands in for it.  Non-dimensional: L = 1, g = 1, rho0 = 1, so U = 0.328
+# Alliance's: 0.00521 L^3 against 2849 m^3 / (82 m)^3 = 0.00517 from its published Lpp 82 m and 2920 t)
+# stands in for it.  Non-dimensional: L = 1, g = 1, rho0 = 1, so U = 0.328
 # and times are in sqrt(L/g).
 #
 # Ship frame (seed §V): origin at the forward perpendicular on the still-water level, x downstream (bow at
@@ -11,7 +12,8 @@
 # (mirror wall; the hull's elements on y < 0 are dropped and the images of the y > 0 half complete it);
 # y = 0.8 and the bed are mirror walls.  A damping zone of 0.5 L ahead of the outlet (x = 1.5..2) relaxes
 # the waves towards the uniform stream; the steady pattern fills x < U (t - ramp/2) / 2 = 1.51 at t = 10
-# (ship_reference.md §3.8), so the zone starts where the steady region ends.  The Kelvin wedge reaches
+# (energy at U - c_g = U/2, derived in shipwave/analysis/wave_pattern.py), so the zone starts where the
+# steady region ends.  The Kelvin wedge reaches
 # y = 0.8 only at x = 2.26, past the outlet; a strip of 0.1 L along y = 0.8 absorbs the start-up waves.
 # Start: the hull region packed at rest, the stream ramped over 1.5 (~0.5 L/U).  Time mean over t = 8..10.
 #

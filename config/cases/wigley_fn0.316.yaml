@@ -13,7 +13,8 @@
 # Depth 1/3 > half a transverse wavelength (finite-depth dispersion error < 1 %: tanh(pi) = 0.996).
 # Start: the hull region packed at rest (packing:), then the stream ramped over 1.6 = 0.5 L/U
 # (U(t) = U sin^2(pi t / 3.2), the frame acceleration applied to the fluid).  The steady pattern fills
-# x < U (t - ramp/2) / 2 behind the bow (ship_reference.md §3.8): the whole hull from t = 7.1 on, so the
+# x < U (t - ramp/2) / 2 behind the bow (energy at U - c_g = U/2, derived in shipwave/analysis/wave_pattern.py):
+# the whole hull from t = 7.1 on, so the
 # time-mean window is t = 7..9.
 #
 # Resolution: dx = T/6 at scale 1 (D/dx = 6); --scale 4/3 gives D/dx = 4.5, --scale 2 D/dx = 3.  Depth,

@@ -34,7 +34,8 @@ def speed(fn, length, gravity):
 
 
 def transverse_wavelength_theory(fn, length):
-    """Deep-water transverse wavelength lambda_T = 2 pi U^2/g = 2 pi Fn^2 L [m] (ship_reference 3.7)."""
+    """Deep-water transverse wavelength lambda_T = 2 pi U^2/g = 2 pi Fn^2 L [m] (the deep-water wave
+    of phase speed U; Newman 1977)."""
     return 2.0 * math.pi * float(fn) ** 2 * float(length)
 
 

@@ -6,10 +6,10 @@ Experiments (``shipwave/data/wigley/wigleyDragExp1..4.csv``, README.txt there): 
 based Cw of the fixed Wigley, digitised by mathLab/WaveBEM from the upper panel of Hendrix &
 Noblesse p. 61 (S.R.I. = Exp1 and three University of Tokyo series UT1..UT3 = Exp2..4); the
 columns are Fn and Cw itself (not 10^3 Cw).  Each series is interpolated **linearly** in Fn
-(no extrapolation: None outside its range); this reproduces the table of ship_reference.md §2
-(Fn 0.316: SRI 1.36, UT1 1.44, UT2 1.45, UT3 1.47 x 10^-3).  The "experimental mean" is the
-mean over the series that cover Fn, the spread their max - min and their standard deviation
-(ddof 0).
+(no extrapolation: None outside its range); this reproduces the interpolated table of
+tests/unit/analysis/test_analysis_profile_resistance.py (Fn 0.316: SRI 1.36, UT1 1.44, UT2 1.45,
+UT3 1.47 x 10^-3).  The "experimental mean" is the mean over the series that cover Fn, the spread
+their max - min and their standard deviation (ddof 0).
 
 Simulation (``wave_resistance.nc`` of the run): ``cw_pressure_mean`` (hull pressure integral)
 and ``cw_reaction_mean`` (reaction force on the hull), the means over the window

@@ -1,10 +1,10 @@
 r"""Geometry of a steady ship-wave pattern :math:`\eta(x, y)`: Kelvin angle, transverse wavelength,
 map correlation and upstream noise -- applied alike to the SPH time-mean map and to the thin-ship
-(Michell/Kelvin) map (ship_reference.md §3.7-3.8).
+(Michell/Kelvin) map (Kelvin's deep-water pattern, e.g. Newman 1977; the steady region derived below).
 
 Frame: the ship frame, bow at ``x_bow`` (0), x downstream, y transverse, metres.
 
-**Steady region** (§3.8).  After a start the steady pattern fills only
+**Steady region** (this project's derivation).  After a start the steady pattern fills only
 :math:`x_{bow} < x < x_{bow} + U (t - t_{ramp}/2)/2` (transverse-wave energy travels at
 :math:`U - c_g = U/2` in the ship frame; a ramped start delays it by half the ramp):
 :func:`steady_region_limit`, with t the *start* of the time-mean window.
@@ -37,7 +37,7 @@ the angle is
 combines the standard error of the slope, :math:`\sigma_\alpha = \sigma_b/(1+b^2)`, with half the
 difference between the angles fitted on the inner and outer halves of the cuts (the curvature
 of the line: the Airy width grows like :math:`r^{1/3}`, so the amplitude-maximum ray converges
-only slowly, §3.7).  Also returned: the median ray angle :math:`\arctan(|y_k|/(x_k - x_{bow}))`
+only slowly towards 19.47°).  Also returned: the median ray angle :math:`\arctan(|y_k|/(x_k - x_{bow}))`
 from the bow.  On a Kelvin source's field the front line gives 18.9-19.2° in a window 0.5-3
 transverse wavelengths from the source (tests/unit/analysis).
 
@@ -78,7 +78,7 @@ SIGNIFICANT_FRACTION = 0.5
 
 def steady_region_limit(time, speed, ramp_time=0.0, x_bow=0.0):
     """Downstream end of the region the steady pattern has filled ``time`` after a start:
-    ``x_bow + speed (time - ramp_time/2)/2`` [m] (ship_reference.md §3.8); ``x_bow`` before that."""
+    ``x_bow + speed (time - ramp_time/2)/2`` [m] (derived in the module docstring); ``x_bow`` before that."""
     return float(x_bow + 0.5 * speed * max(float(time) - 0.5 * float(ramp_time), 0.0))
 
 

@@ -1,5 +1,5 @@
 # Values of the seed paper (Marrone, Bouscasse & Colagrossi, "Simulating ship wave patterns through a
-# 3D parallel SPH code"), transcribed from /work/shared/seed/marrone_bouscasse_colagrossi_ship_wave_sph.md.
+# 3D parallel SPH code"), transcribed from the paper's tables.
 # Decimal commas of the paper written as points; N_part in millions.
 table_I:
   title: "TABLE I. PRELIMINARY COMPUTATIONS (breaking wave on a ruled-surface channel wall, H = 1 m, Fn_H = 2)"

@@ -7,6 +7,6 @@
 * :mod:`.netcdf`, :mod:`.cli` -- the CF file and the command line.
 
 Frame of every function: the scene frame (bow at x = 0, x downstream, y transverse, z up, still
-water z = 0).  Method and checks: shipwave guide ship_reference.md §3; docs/validation.md
-"Thin-ship reference".
+water z = 0).  Method: Michell 1898, Havelock 1932/1934, Tuck 1989, Newman 1977 (the derivations in
+the modules' docstrings); checks: docs/validation.md "Thin-ship reference".
 """

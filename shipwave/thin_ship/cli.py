@@ -21,7 +21,8 @@ from pathlib import Path
 #: h = 1.33 dx (the scene default) has a per-axis standard deviation sigma = sqrt(4/15) h = 0.69 dx;
 #: two passes act like a Gaussian of sigma_2 = 0.97 dx, whose transfer function exp(-kappa^2 sigma_2^2/2)
 #: is exp(-(kappa/kappa_c)^2) with kappa_c = sqrt(2)/sigma_2, i.e. lambda_min = 2 pi sigma_2/sqrt(2) = 4.3 dx.
-#: Rounded to 4; it also reproduces the band-limited cut values of ship_reference 3.5 at dx = L/100.
+#: Rounded to 4; it also reproduces the band-limited Kelvin cut values of the Alliance-ratio Wigley at
+#: dx = L/100 (an independent computation; docs/validation.md, Thin-ship reference).
 LAMBDA_MIN_PER_DX = 4.0
 #: default window in units of L: half a length ahead of the bow to 2 L behind the stern (x), +-L (y), L/50
 DEFAULT_X_RANGE_L = (-0.5, 3.0)

@@ -9,8 +9,8 @@ x = 0, x downstream, z up, still water z = 0; lengths in m, wavenumbers in 1/m):
 * Michell's :math:`I(\\lambda)=\\iint_D f_x\\,e^{K_0\\lambda^2z}e^{iK_0\\lambda x}\\,dx\\,dz`
   (:meth:`michell_I`; m^2 -- f_x is dimensionless);
 * the truncated :math:`J(\\theta;x_c)=\\iint_{D\\cap\\{x'<x_c\\}} f_x\\,e^{K_0\\sec^2\\theta\\,z'}
-  e^{-iK_0\\sec\\theta\\,x'}\\,dx'dz'` of the Kelvin wave part (:meth:`kelvin_J`, shipwave guide
-  ship_reference §3.3); for :math:`x_c` past the stern it is :math:`\\overline{I(\\sec\\theta)}`;
+  e^{-iK_0\\sec\\theta\\,x'}\\,dx'dz'` of the Kelvin wave part (:meth:`kelvin_J`; the residue form
+  of :mod:`.kelvin`, Havelock 1932); for :math:`x_c` past the stern it is :math:`\\overline{I(\\sec\\theta)}`;
 * the Fourier transform :math:`S(k_x,k)=\\iint_D f_x\\,e^{kz}e^{-ik_xx}\\,dx\\,dz` of the full
   linear field (:meth:`spectrum`, used by :mod:`.profile`).
 

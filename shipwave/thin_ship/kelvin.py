@@ -1,7 +1,7 @@
 """Free-wave (Kelvin) elevation of a thin ship: the wave part of the linear solution.
 
 Each centre-plane source of flux 2U f_x dA is a Kelvin (Havelock) source; by residue calculus on
-the Rayleigh-damped Fourier representation its waves are (ship_reference §3.3; Havelock 1932,
+the Rayleigh-damped Fourier representation its waves are (derived here; Havelock 1932,
 Newman 1977 §6.19, Tuck 1989)
 
 .. math::
@@ -16,9 +16,9 @@ x = 0, x downstream, y transverse, z up); x, y, zeta in m, K0 = g/U^2 in 1/m.
 
 In t = tan(theta): :math:`\\sec^3\\theta\\,d\\theta=\\sqrt{1+t^2}\\,dt` and the phase is
 :math:`K_0\\sqrt{1+t^2}\\,(x+yt)`.  The waterline radiates arbitrarily short diverging waves, so a
-point value converges only slowly in t_max (default 32, where ship_reference §3.3 found it
-converged); for comparison with SPH the integrand is band-limited by
-:math:`\\exp(-(\\kappa/\\kappa_c)^2)`, :math:`\\kappa=K_0\\sec^2\\theta` the wavenumber of the
+point value converges only slowly in t_max (default 32, where it is converged: 16 and 64 change
+the cut values by < 3e-7, measured in docs/validation.md); for comparison with SPH the integrand
+is band-limited by :math:`\\exp(-(\\kappa/\\kappa_c)^2)`, :math:`\\kappa=K_0\\sec^2\\theta` the wavenumber of the
 elementary wave, :math:`\\kappa_c=2\\pi/\\lambda_{min}`, and then t_max is where that factor is
 e^-16.  The t integral is the trapezoidal rule on a uniform grid with ``points_per_period`` nodes
 in the shortest period of the phase over the points and the hull.
@@ -33,7 +33,7 @@ from .michell import froude_scales
 
 __all__ = ["free_wave_elevation", "free_wave_grid", "band_t_max", "T_MAX_UNBANDED"]
 
-#: |tan theta| limit of the unbanded integral (ship_reference §3.3: point values converge for 16-32)
+#: |tan theta| limit of the unbanded integral (point values converge for 16-32; docs/validation.md)
 T_MAX_UNBANDED = 32.0
 #: the band-limit factor exp(-(kappa/kappa_c)^2) at the end of the t range
 _BAND_END = 16.0

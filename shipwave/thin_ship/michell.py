@@ -9,7 +9,7 @@ Michell (1898), in the form of Tuck (1989, J. Eng. Math. 23) and Newman (*Marine
 with :math:`I(\\lambda)` of :mod:`.hulls` [m^2], :math:`K_0=g/U^2` [1/m], U [m/s], S the wetted
 surface of the whole hull [m^2] (Cw is dimensionless and independent of rho).
 
-Havelock's far field (Havelock 1934; ship_reference §3.3): behind the ship the free waves are
+Havelock's far field (Havelock 1934): behind the ship the free waves are
 :math:`\\zeta=\\mathrm{Re}\\int_{-\\pi/2}^{\\pi/2}A(\\theta)e^{iK_0\\sec^2\\theta(x\\cos\\theta+y\\sin\\theta)}d\\theta`
 with :math:`A=(2K_0/\\pi)\\sec^3\\theta\\,\\overline{I(\\sec\\theta)}` [m], and the energy flux they carry
 away gives :math:`R_w=\\tfrac\\pi2\\rho U^2\\int|A|^2\\cos^3\\theta\\,d\\theta` -- the same number

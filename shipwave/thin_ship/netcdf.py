@@ -43,7 +43,8 @@ def write_reference(path, x, y, eta, profile, michell, settings):
     git = now.get("git") or {}
     x_hull, y_hull, eta_hull = profile
     eta_a = _eta_attrs("free-wave (Kelvin) elevation of the thin ship, linear theory")
-    eta_a["comment"] = ("wave part of Michell's thin-ship solution (residue form, ship_reference 3.3): "
+    eta_a["comment"] = ("wave part of Michell's thin-ship solution (residue form, derived in "
+                        "shipwave/thin_ship/kelvin.py; Havelock 1932): "
                         "zeta = (2K0/pi) Re int sec^3 J e^{i K0 sec^2 (x cos + y sin)} d theta; "
                         f"band limit: {settings['band_limit']}; NaN inside the hull's waterline; "
                         "reference datum: z = 0 of the scene frame (the still water level)")
@@ -87,7 +88,8 @@ def write_reference(path, x, y, eta, profile, michell, settings):
                "history": f"{utc_now()} shipwave reference " + " ".join(settings.get("argv", [])),
                "references": "Michell 1898, Phil. Mag. 45; Havelock 1932/1934, Proc. R. Soc. A; Tuck 1989, "
                              "J. Eng. Math. 23; Newman 1977, Marine Hydrodynamics; Doctors & Beck 1987, J. Ship Res. "
-                             "31(1); shipwave guide ship_reference.md section 3",
+                             "31(1); derivation and checks: shipwave/thin_ship, docs/validation.md "
+                             "(Thin-ship reference)",
                "comment": "frame: bow (forward perpendicular) at x = 0 on the still water, x downstream, "
                           "y transverse, z up, still water z = 0",
                "froude_number": float(settings["froude_number"]), "length_m": float(settings["length_m"]),

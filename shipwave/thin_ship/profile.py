@@ -4,7 +4,7 @@ Beside the hull the local (non-wave) part of the linear solution, which decays l
 dominates, so the Kelvin wave part of :mod:`.kelvin` is not enough there.  The full linear
 elevation of the centre-plane source sheet sigma = 2U f_x with the Rayleigh-damped free-surface
 condition U^2 phi_xx + mu U phi_x + g phi_z = 0 (epsilon = mu/U) is, in Fourier space
-(ship_reference §3.3; derivation as in Newman 1977 §6.19, Doctors & Beck 1987),
+(derivation as in Newman 1977 §6.19, Doctors & Beck 1987),
 
 .. math::
     \\hat\\zeta(k_x,k_y)=\\frac{2ik_x\\,S(k_x,k)}{K_0k-k_x^2+i\\varepsilon k_x},\\qquad
