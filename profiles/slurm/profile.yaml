@@ -3,7 +3,7 @@
 # Edit the partition and account placeholders first.  The solver rules (run, run_probes) are MPI jobs:
 # `tasks` ranks launched by `srun` (the rule's {resources.mpi}), each with `cpus_per_task` cores and
 # the same number of numba threads (set-threads -> NUMBA_NUM_THREADS and --threads of shipwave run).
-# More than one rank needs the MPI driver of `shipwave run` (issue 4); with a serial solver use tasks: 1
+# More than one rank needs the MPI driver of `shipwave run`; with a serial solver use tasks: 1
 # and mpi: "" (the plugin refuses MPI jobs with a single task).
 executor: slurm
 jobs: 50

@@ -1,6 +1,6 @@
 """Contract: the same scene on 1, 2 and 3 ranks gives the serial run's state per particle id.
 
-Acceptance of issue 4: after N steps -- with particles that migrated across slab
+Acceptance of the MPI driver of ``shipwave run``: after N steps -- with particles that migrated across slab
 borders and a rebalance that moved the cuts and redistributed the particles --
 positions agree with the serial ``Simulation`` to 1e-10 relative (the ranks sum
 the same pairs in another order: round-off only).  Velocities and densities are

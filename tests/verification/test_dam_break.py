@@ -57,7 +57,8 @@ def test_front_close_to_martin_moyce(default_run):
 
 @pytest.mark.parametrize("cfl", [1.0, 2.0])
 def test_stable_over_cfl_range(cfl):
-    """Stiffness check: the run must stay stable (no guard trip) from CFL 1.0 to 2.0 (method_notes §3.2)."""
+    """Stiffness check: the run must stay stable (no guard trip) from CFL 1.0 to 2.0 (around the RK4
+    CFL 1.5 of Antuono et al. 2010 and Marrone et al. 2011)."""
     _, rec, fr = run({"numerics.cfl": cfl}, t_end=0.15)
     assert rec["status"] == "completed", rec["error"]
     assert fr[-1, 1] > 2.0 * A  # the surge has really started

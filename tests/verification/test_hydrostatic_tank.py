@@ -1,4 +1,4 @@
-"""Hydrostatic tank with mirror walls to t sqrt(g/H) = 50 (issue 2 acceptance, coarse CI scale).
+"""Hydrostatic tank with mirror walls to t sqrt(g/H) = 50 (acceptance of the solver core, coarse CI scale).
 
 A 0.1 x 0.1 m tank of depth H = 0.2 m at dx = 0.02 m (mirror walls make the
 horizontal size irrelevant for still water).  The full-size run with figures

@@ -1,8 +1,8 @@
-"""Uniform open-channel flow at a coarse scale (issue 5 acceptance, CI form).
+"""Uniform open-channel flow at a coarse scale (acceptance of the inflow/outflow buffers, CI form).
 
 config/cases/open_channel_ci.yaml: depth 10 dx, Fn = 0.8, 24 dx long, 3 layers in y,
 start-up ramp of half a flow-through, then 2 flow-throughs measured after a quarter
-flow-through of settling.  The thresholds are the issue's; the full-resolution
+flow-through of settling.  The thresholds are those of that acceptance; the full-resolution
 run is validation/open_channel/run.py (numbers in docs/validation.md).  Both outflow
 modes must meet them: the case's default (hydrostatic, behind its damping zone) and the
 free outflow (the crossing fluid's state extrapolated), which must not disturb a flow

@@ -10,7 +10,7 @@ SPACING = 0.02
 def kelvin_source(x, y, k0=K0, depth=0.5 / K0, t_max=5.0, dt=0.02):
     r"""Far field of a submerged Kelvin source at the origin by direct summation over the wave directions:
     zeta = sum_theta sec^3 theta exp(-k0 h sec^2 theta) cos(k0 sec^2 theta (x cos theta + y sin theta)),
-    with t = tan theta (sec^3 dtheta = sqrt(1+t^2) dt, phase k0 sqrt(1+t^2) (x + y t)); ship_reference 3.3.
+    with t = tan theta (sec^3 dtheta = sqrt(1+t^2) dt, phase k0 sqrt(1+t^2) (x + y t)); Havelock 1932.
     Without the Heaviside factor the field is point-symmetric (a mirror wedge upstream); only x > 0 is used."""
     t = np.arange(-t_max, t_max + dt / 2, dt)
     s = np.sqrt(1 + t * t)

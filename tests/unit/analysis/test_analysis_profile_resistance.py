@@ -1,4 +1,5 @@
-"""Hull-profile metrics and units, and the Wigley resistance series (ship_reference.md §1.1, §2)."""
+"""Hull-profile metrics and units, and the Wigley resistance series (U. Tokyo and SRI experiments, McCarthy 1985,
+as digitised from Hendrix & Noblesse)."""
 import numpy as np
 import pytest
 
@@ -11,7 +12,7 @@ def test_profile_files_deduplicated_and_bow_peaks():
     ut, sri = hp.read_profile(0.25)["U. Tokyo"], hp.read_profile(0.25)["SRI"]
     assert np.all(np.diff(ut[0]) > 0.02)  # near-duplicate pairs (< 0.001 L apart) merged, 0.025 L stations
     assert ut[0][0] == pytest.approx(0.0, abs=0.002) and ut[0][-1] == pytest.approx(1.0, abs=0.002)  # FP 0, AP 1
-    # ship_reference §1.1: bow peaks 0.395 (U. Tokyo), 0.44 (SRI) at Fn 0.25, 0.31 at 0.354
+    # bow peaks of the digitised U. Tokyo and SRI profiles: 0.395 (U. Tokyo), 0.44 (SRI) at Fn 0.25, 0.31 at 0.354
     assert hp.bow_peak(*ut) == pytest.approx(0.395, abs=0.001)
     assert hp.bow_peak(*sri) == pytest.approx(0.44, abs=0.001)
     assert hp.bow_peak(*hp.read_profile(0.354)["U. Tokyo"]) == pytest.approx(0.31, abs=0.002)
@@ -59,7 +60,8 @@ def test_profile_metrics_need_overlap():
         hp.profile_metrics(xe + 5.0, ze, xe, ze)
 
 
-# ship_reference.md §2: 10^3 Cw interpolated in Fn from the copied files (SRI, UT1, UT2, UT3)
+# 10^3 Cw of the SRI and U. Tokyo resistance tests (McCarthy 1985) interpolated in Fn from the copied files
+# (SRI, UT1, UT2, UT3)
 TABLE = {0.250: (0.87, 1.07, 0.98, 0.92), 0.267: (1.17, 1.30, 1.30, 1.15), 0.289: (1.42, 1.49, 1.49, 1.46),
          0.300: (1.45, 1.49, 1.53, 1.48), 0.316: (1.36, 1.44, 1.45, 1.47), 0.350: (1.39, 1.51, 1.50, 1.46),
          0.354: (1.45, 1.52, 1.54, 1.48), 0.400: (None, 2.14, None, None)}

@@ -1,4 +1,4 @@
-"""Bad input of ``shipwave hull``: exit code 2 and one clear paragraph each (issue 3, item 5)."""
+"""Bad input of ``shipwave hull``: exit code 2 and one clear paragraph each."""
 from __future__ import annotations
 
 import json

@@ -1,4 +1,4 @@
-"""Mesh files: the same hull as STL/OBJ/PLY gives the same elements' totals (issue 3, item 4)."""
+"""Mesh files of ``shipwave hull``: the same hull as STL/OBJ/PLY gives the same elements' totals."""
 from __future__ import annotations
 
 import hashlib

@@ -1,4 +1,4 @@
-"""Built-in bodies against analytic values and numerical quadrature (issue 3, item 4)."""
+"""Built-in bodies of ``shipwave hull`` against analytic values and numerical quadrature."""
 from __future__ import annotations
 
 import math

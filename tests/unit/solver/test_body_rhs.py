@@ -1,8 +1,9 @@
 """Right-hand side next to a body of surface elements, on a hydrostatic lattice at rest.
 
 Reference: p = rho0 g (H - z); the wall pressure of every wet element and the
-buoyancy rho0 g V_box follow from it.  method_notes §4.4 predicts that the
-symmetric (p_j + p_i) form leaves a spurious force 2 p_i eps_i / (rho_i gamma_i)
+buoyancy rho0 g V_box follow from it.  The discrete/continuous Shepard mismatch on a lattice
+(this project's estimate, docs/validation.md; Mayrhofer et al. 2013 describe the same mismatch)
+predicts that the symmetric (p_j + p_i) form leaves a spurious force 2 p_i eps_i / (rho_i gamma_i)
 of several g at depth, which the difference form removes.
 """
 import numpy as np
@@ -74,7 +75,8 @@ def test_difference_form_removes_the_lattice_force_that_the_symmetric_form_leave
     _, _, acc_s = evaluate(tank_scene("symmetric"))
     a_d = np.linalg.norm(acc_d[near], axis=1).max() / G
     a_s = np.linalg.norm(acc_s[near], axis=1).max() / G
-    # method_notes §4.4 predicts ~0.05 (H/h) g = 0.56 g for the symmetric form at H/h = 11: measured 0.51 g;
+    # the lattice-mismatch estimate (docs/validation.md) predicts ~0.05 (H/h) g = 0.56 g for the symmetric
+    # form at H/h = 11: measured 0.51 g;
     # the difference form leaves 0.038 g (at the box's bottom edges)
     assert a_s > 0.3
     assert a_d < 0.1 and a_d < a_s / 5

@@ -1,8 +1,9 @@
 """Boundary-integral walls: the Shepard factor gamma and its gradient from surface elements.
 
 References: the planar-wall formula gamma(d) = 1 - 2 pi int_d^R r (r - d) W dr and
-gamma'(d) = 2 pi int_d^R r W dr (method_notes §4.3a; tabulated values for the
-truncated Gaussian, h = 1), and the element-size tolerances of §4.3b.
+gamma'(d) = 2 pi int_d^R r W dr (this project's derivation; values for the truncated Gaussian,
+h = 1, from an independent quadrature), and the element-size tolerances of an independent
+computation of the flat-plate set-up (docs/validation.md).
 """
 import numpy as np
 import pytest
@@ -13,7 +14,7 @@ from solver.kernels import get_kernel
 from sph_testing import box_elements, plate_elements
 
 GAUSS = get_kernel("gaussian")
-# (d/h, gamma, h gamma') for the truncated Gaussian, method_notes §4.3a
+# (d/h, gamma, h gamma') for the truncated Gaussian, independent quadrature of the planar-wall formula
 TABLE = [(0.0, 0.5000, 0.5652), (0.25, 0.6384, 0.5309), (0.5, 0.7607, 0.4400), (1.0, 0.9219, 0.2075),
          (1.5, 0.9835, 0.0591), (2.0, 0.9979, 0.0100)]
 
@@ -45,7 +46,8 @@ def test_flat_plate_against_planar_formula(kernel, a_over_R, tol_gamma, tol_grad
     """Random lateral offsets and heights above a plate much wider than the support.
 
     Element sizes a = R/12 and R/6 are 0.25 h and 0.5 h for the 3h Gaussian, whose tolerances are the
-    method_notes §4.3b figures (x1.5 for gamma, x3 for the gradient; relative to max gamma')."""
+    figures of an independent computation of the same set-up (x1.5 for gamma, x3 for the gradient;
+    relative to max gamma'; docs/validation.md)."""
     k = get_kernel(kernel)
     h = 1.0
     R = k.support * h

@@ -1,4 +1,8 @@
-"""Kernel normalisation, gradient consistency and lattice sums (method_notes §1.2, §1.4)."""
+"""Kernel normalisation, gradient consistency and lattice sums.
+
+Kernels: the truncated Gaussian of Antuono et al. 2010 and Marrone et al. 2011, and the Wendland (1995) C2.
+The truncated Gaussian's 3D constant and the perfect-lattice sums are this project's computation
+(docs/validation.md)."""
 import math
 
 import numpy as np
@@ -38,7 +42,7 @@ def test_gaussian_constant():
 
 @pytest.mark.parametrize("h_over_dx, shepard, bxx, neighbours", [(1.33, 1.00008, 0.9996, 251), (0.887, 1.0027, 0.991, 81)])
 def test_lattice_sums(h_over_dx, shepard, bxx, neighbours):
-    """Sum W V and B_xx on a perfect lattice equal the values of method_notes §1.4."""
+    """Sum W V and B_xx on a perfect lattice equal the independently computed values (docs/validation.md)."""
     k = get_kernel("gaussian")
     dx = 1.0
     h = h_over_dx * dx

@@ -1,4 +1,4 @@
-"""Properties of the discrete delta-SPH operators (method_notes §0, §2)."""
+"""Properties of the discrete delta-SPH operators (Antuono et al. 2010; Marrone et al. 2011)."""
 import numpy as np
 import pytest
 

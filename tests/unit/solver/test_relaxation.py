@@ -1,4 +1,5 @@
-"""Damped relaxation at rest before t = 0 (solver/relaxation.py, method_notes §4.4 item 2).
+"""Damped relaxation at rest before t = 0 (solver/relaxation.py: the remedy for the lattice-start mismatch
+next to a body, measured in docs/validation.md).
 
 Reference: u <- u exp(-dt/tau) after each step, every term on.  The lattice start next to a body
 is not an equilibrium (0.51 g on the first layer with the symmetric form, test_body_rhs.py);

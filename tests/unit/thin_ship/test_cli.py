@@ -93,7 +93,7 @@ def test_the_defaults_from_a_ship_scene(tmp_path):
     assert main(["reference", "--scene", str(scene), "--scene-scale", "4", "--spacing", "0.05", "--out", str(out)]) == 0
     with xr.open_dataset(out, decode_times=False) as ds:
         assert ds.attrs["froude_number"] == pytest.approx(0.316) and ds.attrs["lambda_min_m"] == pytest.approx(4 / 24)
-        assert 1e3 * float(ds.wave_resistance_coefficient) == pytest.approx(1.832, abs=0.001)  # ship_reference 3.5
+        assert 1e3 * float(ds.wave_resistance_coefficient) == pytest.approx(1.832, abs=0.001)  # Michell, Fn 0.316
         assert float(ds.x[0]) == pytest.approx(-0.375) and float(ds.y[0]) == pytest.approx(-0.5)
     assert main(["reference", "--scene", str(Path(__file__).resolve().parents[3] / "config" / "cases" /
                                              "hydrostatic_tank.yaml"), "--out", str(tmp_path / "t.nc")]) == 2

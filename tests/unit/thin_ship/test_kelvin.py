@@ -1,4 +1,5 @@
-"""Kelvin free-wave field: ship_reference §3.5 cuts, no waves upstream, symmetry, transverse wavelength."""
+"""Kelvin free-wave field: the Wigley cuts of an independent residue-form computation (docs/validation.md),
+no waves upstream, symmetry, transverse wavelength."""
 import math
 
 import numpy as np
@@ -6,7 +7,7 @@ import pytest
 
 from shipwave.thin_ship.kelvin import free_wave_elevation
 
-# §3.5 gives x from midship; the scene frame has the bow at 0, so x_scene = x_mid + L/2
+# the reference cuts give x from midship; the scene frame has the bow at 0, so x_scene = x_mid + L/2
 MID_TO_BOW = 0.5
 Y_CUT = 0.1509
 
@@ -24,7 +25,7 @@ def test_standard_cut_exact(standard):
 
 
 def test_band_limited_shift(alliance):
-    """lambda_min = 4 dx at dx = L/100 gives the bracketed §3.5 values (-1.84e-2, -9.67e-3, 1.96e-3)."""
+    """lambda_min = 4 dx at dx = L/100 gives the band-limited reference values (-1.84e-2, -9.67e-3, 1.96e-3)."""
     x = np.array([0.0, 1.0, 2.0]) + MID_TO_BOW
     eta, info = free_wave_elevation(alliance, 0.328, x, Y_CUT, lambda_min=0.04)
     assert np.all(np.abs(eta - [-1.84e-2, -9.67e-3, 1.96e-3]) <= [5e-5, 5e-6, 5e-6]), eta

@@ -1,4 +1,5 @@
-"""Michell's wave resistance: Havelock identity, the Wigley table of ship_reference §3.5, the mesh form."""
+"""Michell's wave resistance: Havelock identity, the Wigley table of an independent evaluation of Michell's
+integral (anchored on Doctors & Beck 1987; docs/validation.md), the mesh form."""
 import numpy as np
 import pytest
 
@@ -26,7 +27,7 @@ def test_doctors_beck_anchor(standard):
 @pytest.mark.parametrize("fn, cw", [(0.20, 0.888), (0.25, 1.064), (0.289, 1.987), (0.30, 2.142),
                                     (0.316, 1.832), (0.40, 2.734), (0.50, 4.517)])
 def test_standard_wigley_table(standard, fn, cw):
-    """ship_reference §3.5 to the digits given (one unit of the last digit: 0.316 gives 1.8315)."""
+    """The independent Michell table to the digits given (one unit of the last digit: 0.316 gives 1.8315)."""
     assert 1e3 * michell_resistance(standard, fn).Cw == pytest.approx(cw, abs=1e-3)
 
 

@@ -1,18 +1,18 @@
-"""Linear hull profile by the FFT full field (ship_reference §3.6), closed form and mesh form."""
+"""Linear hull profile by the FFT full field (against an independent FFT computation), closed form and mesh form."""
 import numpy as np
 import pytest
 
 from shipwave.thin_ship.profile import hull_profile
 
-# §3.6: Fn 0.25, 2 g zeta / U^2 at x/L from midship -0.50 .. -0.20 (eps 0.5, grid L/100)
+# independent FFT computation: Fn 0.25, 2 g zeta / U^2 at x/L from midship -0.50 .. -0.20 (eps 0.5, grid L/100)
 X_MID = np.array([-0.50, -0.45, -0.40, -0.35, -0.30, -0.25, -0.20])
 THIN_SHIP = np.array([0.105, 0.313, 0.223, -0.023, -0.221, -0.205, -0.093])
 
 
 def test_wigley_profile_fn025(standard):
-    """Measured 0.105 0.315 0.229 -0.032 -0.233 -0.196 -0.083: within 0.012 of §3.6 everywhere.
+    """Measured 0.105 0.315 0.229 -0.032 -0.233 -0.196 -0.083: within 0.012 of the reference everywhere.
 
-    §3.6 does not say how its grid field was taken at y = f(x, 0) (we use the exact trigonometric
+    The reference does not say how its grid field was taken at y = f(x, 0) (we use the exact trigonometric
     interpolant in y); moving y to the nearest grid row changes the values by up to 0.05, so the
     tolerance is 0.025 (twice the measured 0.012).  The box (16 L x 8 L vs 24 x 16) changes nothing."""
     fn = 0.25
