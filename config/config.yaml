@@ -11,14 +11,14 @@ solver:
 cases:
   dam_break_quasi2d:   # Martin & Moyce 1952, quasi-2D slab between mirror walls
     scene: config/cases/dam_break_quasi2d.yaml
-    scales: [4, 2]     # a/dx = 5, 10
+    scales: [4, 2, 1]  # a/dx = 5, 10, 20: three resolutions give the front's observed order and limit
     set: {run.snapshot_interval: 0.0075}
     extract: {cuts: [0.01], probes: {x0p2: [0.2, 0.01], x0p4: [0.4, 0.01]}}
     compare:
       front:
         kind: front
         column_width: 0.1
-        targets: {rms_Z: 0.6}   # the coarse-resolution bound of tests/verification/test_dam_break.py
+        # no target: the gap to the experiment is reported; the front is judged by its convergence (report)
 
   dam_break_3d:        # the same column in a 0.1 m wide box, 3D
     scene: config/cases/dam_break_3d.yaml
@@ -28,7 +28,6 @@ cases:
       front:
         kind: front
         column_width: 0.1
-        targets: {rms_Z: 0.6}
 
   hydrostatic_tank:    # still water, t sqrt(g/H) = 50
     scene: config/cases/hydrostatic_tank.yaml
@@ -53,7 +52,7 @@ cases:
 
   break1:              # seed Table I (breaking wave on a flared channel wall), open-channel cases
     enabled: false
-    pending_reason: "open-channel case of issue 5; Table I size (4e6 particles) is a cluster run"
+    pending_reason: "open-channel case; Table I size (4e6 particles) is a cluster run"
     scene: config/cases/break1.yaml
     scales: [1]
     hulls:             # the ruled wall meshed for each scale (rule hull: shipwave hull --scene --scene-scale)
@@ -61,7 +60,7 @@ cases:
 
   break2:
     enabled: false
-    pending_reason: "open-channel case of issue 5; Table I size (32e6 particles) is a cluster run"
+    pending_reason: "open-channel case; Table I size (32e6 particles) is a cluster run"
     scene: config/cases/break2.yaml
     scales: [1]
     hulls:             # the ruled wall meshed for each scale (rule hull: shipwave hull --scene --scene-scale)

@@ -48,7 +48,8 @@ def add_parser(sub):
     fr = ks.add_parser("front", help="dam-break surge front against Martin & Moyce (1952)")
     fr.add_argument("--run", required=True, help="run folder")
     fr.add_argument("--column-width", type=float, required=True, help="water column width a [m]")
-    fr.add_argument("--z-max", type=float, default=5.0, help="leave out points with Z_exp > z_max (far wall)")
+    fr.add_argument("--z-max", type=float, default=None,
+                    help="leave out points with Z_exp > z_max (far wall; default shipwave.dam_break.Z_MAX = 5)")
     common(fr)
     h = ks.add_parser("hydrostatic", help="still-water tank: bottom pressure vs rho0 g H, surface drift")
     h.add_argument("--run", required=True, help="run folder")

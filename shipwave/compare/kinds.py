@@ -184,12 +184,13 @@ def compare_field(sim_nc, ref_path, out_dir, case, time=None, fmt="csv", targets
             "primary": "nrms_field", "figures": [fig.name]}
 
 
-def compare_front(run_dir, column_width, out_dir, case, z_max=5.0, targets=None):
+def compare_front(run_dir, column_width, out_dir, case, z_max=None, targets=None):
     """Dam-break surge front against Martin & Moyce (1952) (functions of ``shipwave.dam_break``)."""
     import json
 
-    from shipwave.dam_break import front_error, front_from_snapshots, plot_front
+    from shipwave.dam_break import Z_MAX, front_error, front_from_snapshots, plot_front
 
+    z_max = Z_MAX if z_max is None else z_max
     rec = json.loads((Path(run_dir) / "run.json").read_text())
     dx = float(rec["scene"]["dx"])
     t, xf = front_from_snapshots(run_dir, dx)
@@ -199,7 +200,7 @@ def compare_front(run_dir, column_width, out_dir, case, z_max=5.0, targets=None)
     summary = [_row("rms_Z", err["rms_Z"], "column widths",
                     f"RMS of Z_sim - Z_exp over {err['n_points']} points (Z_exp <= {z_max:g})", targets)]
     return {"kind": "front", "case": case, "reference": "Martin & Moyce 1952", "column_width_m": column_width,
-            "dx_m": dx, **err, "front_t_s": t.tolist(), "front_x_m": xf.tolist(), "summary": summary,
+            "dx_m": dx, "z_max": z_max, **err, "front_t_s": t.tolist(), "front_x_m": xf.tolist(), "summary": summary,
             "primary": "rms_Z", "figures": [fig.name]}
 
 
@@ -356,8 +357,9 @@ def compare_resistance(sim_nc, fn, out_dir, case, michell=None, targets=None):
 
 def _default_windows(sim, ref, fn, L, g, x_bow, x_window, y_window):
     """(x_window, y_window, steady) for compare_wave_pattern: x from the bow to the steady-region limit
-    of the run (ship_reference 3.8), |y| from max(0.1 L, 1.5 half-breadths) to where the diverging front
-    still lies inside the x window (tan 19.47 deg, less half a cusp wavelength)."""
+    of the run (steady_region_limit, derived in shipwave/analysis/wave_pattern.py), |y| from
+    max(0.1 L, 1.5 half-breadths) to where the diverging front still lies inside the x window
+    (tan 19.47 deg, less half a cusp wavelength)."""
     import math as _m
 
     from shipwave.analysis import KELVIN_ANGLE_DEG, steady_region_limit, transverse_wavelength_theory

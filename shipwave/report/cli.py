@@ -60,7 +60,7 @@ def main_tables(args) -> int:
         camp.pending.append((case, reason or "not configured to run"))
     doc = build_all(camp, args.out)
     print(f"shipwave tables: {len(camp.runs)} runs, {len(camp.compares)} comparisons, {len(camp.pending)} not run "
-          f"-> {Path(args.out)}/{{table_I,table_III,validation_summary,error_vs_runtime}}.md")
+          f"-> {Path(args.out)}/{{table_I,table_III,validation_summary,error_vs_runtime,front_convergence}}.md")
     return 0 if doc else 2
 
 

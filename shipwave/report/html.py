@@ -44,6 +44,8 @@ def write_report(doc, path, title="shipwave campaign report", provenance=None):
     parts.append(_table(t["validation_summary"]))
     parts.append(_table(t["error_vs_runtime"]))
     parts.append(_img(doc["figures"]["error_vs_runtime"], "error against run time"))
+    if "front_convergence" in t:
+        parts.append(_table(t["front_convergence"]))
     parts.append(_table(t["table_I"]))
     parts.append(_table(t["table_III"]))
     parts.append("<h2>Comparisons</h2>")

@@ -209,8 +209,52 @@ def validation_summary(camp):
     return header, rows
 
 
+#: comparison names of the rows the surge-front convergence adds to the error-against-run-time table
+FRONT_LIMIT, FRONT_GAP = "front (own limit)", "front limit vs Martin & Moyce"
+
+
+def _front_convergences(camp):
+    """Per case with a ``front`` comparison: ``(case, {scale: (doc, run)}, convergence)`` with the
+    convergence of :func:`shipwave.dam_break.front_convergence` over the case's scales."""
+    import numpy as np
+
+    from shipwave.dam_break import Z_MAX, front_convergence
+
+    runs = {(r.case, r.scale): r for r in camp.runs}
+    by_case = {}
+    for case, scale, _path, doc in _load_compares(camp):
+        if doc.get("kind") == "front" and "front_t_s" in doc:
+            by_case.setdefault(case, {})[scale] = (doc, runs.get((case, scale)))
+    out = []
+    for case, per in sorted(by_case.items()):
+        docs = [d for d, _ in per.values()]
+        a, z_max = docs[0]["column_width_m"], docs[0].get("z_max", Z_MAX)
+        conv = front_convergence([(d["dx_m"], np.asarray(d["front_t_s"]), np.asarray(d["front_x_m"])) for d in docs],
+                                 a, z_max=z_max)
+        out.append((case, per, conv))
+    return out
+
+
+def front_convergence_table(camp):
+    """The surge front against its own Richardson limit, per case and scale, and the limit's gap to the
+    experiment (:func:`shipwave.dam_break.front_convergence`)."""
+    header = ["case", "scale", "dx [m]", "particles", "core-hours", "front error vs own limit [column widths]",
+              "observed order", "limit vs Martin & Moyce, RMS [column widths]", "note"]
+    rows = []
+    for case, per, conv in _front_convergences(camp):
+        for scale, (doc, run) in sorted(per.items(), key=lambda kv: kv[1][0]["dx_m"]):
+            ch = None
+            if run is not None and run.cores is not None:
+                ch = run.wall_s()[0] * run.cores / 3600.0
+            rows.append([case, scale, doc["dx_m"], None if run is None else run.record().get("n_particles"), ch,
+                         conv["errors"].get(float(doc["dx_m"])), conv["order"], conv["gap_rms_Z"], conv["note"]])
+    return header, rows
+
+
 def error_vs_runtime(camp):
-    """Rows (case, scale, comparison, metric, error, dx, particles, wall s, cores, core-hours)."""
+    """Rows (case, scale, comparison, metric, error, dx, particles, wall s, cores, core-hours); a case with
+    a surge-front comparison at three resolutions adds each run's error against the front's own
+    Richardson limit and one row with that limit's gap to the experiment (no run time)."""
     runs = {(r.case, r.scale): r for r in camp.runs}
     header = ["case", "scale", "comparison", "metric", "error", "unit", "dx [m]", "particles", "wall time [s]",
               "wall time from", "cores", "core-hours"]
@@ -226,6 +270,19 @@ def error_vs_runtime(camp):
         cores = run.cores
         rows.append([case, scale, path.parent.name, prim, row["value"], row["unit"], rec["scene"]["dx"],
                      rec.get("n_particles"), wall, src, cores, None if cores is None else wall * cores / 3600.0])
+    for case, per, conv in _front_convergences(camp):
+        if conv["order"] is None:
+            continue
+        for scale, (doc, run) in per.items():
+            if run is None:
+                continue
+            wall, src = run.wall_s()
+            cores = run.cores
+            rows.append([case, scale, FRONT_LIMIT, "rms_Z_vs_limit", conv["errors"][float(doc["dx_m"])],
+                         "column widths", doc["dx_m"], run.record().get("n_particles"), wall, src, cores,
+                         None if cores is None else wall * cores / 3600.0])
+        rows.append([case, None, FRONT_GAP, "rms_Z", conv["gap_rms_Z"], "column widths", None, None, None,
+                     f"Richardson limit, order {conv['order']:.2f}", None, None])
     for case, reason in camp.pending:
         rows.append([case, None, None, None, None, None, None, None, None, NOT_RUN, None, None])
     return header, rows
@@ -239,9 +296,17 @@ def plot_error_vs_runtime(header, rows, path):
 
     fig, ax = plt.subplots(figsize=(6, 4.2))
     groups = {}
+    limited = {r[0] for r in rows if r[2] == FRONT_LIMIT}  # these cases show the front against its limit
     for r in rows:
+        if r[2] == FRONT_GAP and r[4] is not None:  # the limit's gap to the experiment: its own line
+            ax.axhline(abs(r[4]), ls="--", lw=1, color="0.4")
+            ax.annotate(f"{r[0]}: front limit vs Martin & Moyce", (0.01, abs(r[4])), xycoords=("axes fraction", "data"),
+                        fontsize=7, va="bottom", color="0.3")
+            continue
         if r[4] is None or r[11] is None:
             continue
+        if r[0] in limited and r[3] == "rms_Z" and r[2] != FRONT_LIMIT:
+            continue  # the raw front-vs-experiment rows of a case with a limit stay in the table only
         groups.setdefault((r[0], r[2], r[3], r[5]), []).append(r)
     for (case, comp, metric, unit), rs in sorted(groups.items()):
         rs.sort(key=lambda r: r[11])
@@ -274,7 +339,9 @@ def build_all(camp, out_dir):
         write_text_atomic(out_dir / f"{name}.md", f"**{title}**\n\n" + markdown(header, rows))
         doc["tables"][name] = {"title": title, "header": header, "rows": rows}
     for name, title, fn in (("validation_summary", "Validation summary", validation_summary),
-                            ("error_vs_runtime", "Error against run time", error_vs_runtime)):
+                            ("error_vs_runtime", "Error against run time", error_vs_runtime),
+                            ("front_convergence", "Dam-break surge front: convergence to its own limit",
+                             front_convergence_table)):
         header, rows = fn(camp)
         write_text_atomic(out_dir / f"{name}.md", f"**{title}**\n\n" + markdown(header, rows))
         write_text_atomic(out_dir / f"{name}.csv", write_csv(header, rows))
