@@ -60,20 +60,22 @@ def _restart_from_older(helpers, ref: Path, tmp: Path, extra=()):
     return out, res, step
 
 
-@pytest.fixture(scope="module")
-def dam_reference(tmp_path_factory, helpers):
-    out = tmp_path_factory.mktemp("dam") / "ref"
-    res = helpers.run_cli(["run", DAM, "--out", out, *DAM_ARGS], out)
+def _reference(tmp_path_factory, helpers, name, scene, args):
+    """The uninterrupted run with checkpoints (one per module and scenario)."""
+    out = tmp_path_factory.mktemp(name) / "ref"
+    res = helpers.run_cli(["run", scene, "--out", out, *args], out)
     assert res.code == 0, res.stderr
     return out
+
+
+@pytest.fixture(scope="module")
+def dam_reference(tmp_path_factory, helpers):
+    return _reference(tmp_path_factory, helpers, "dam", DAM, DAM_ARGS)
 
 
 @pytest.fixture(scope="module")
 def ship_reference(tmp_path_factory, helpers):
-    out = tmp_path_factory.mktemp("ship") / "ref"
-    res = helpers.run_cli(["run", SHIP, "--out", out, *SHIP_ARGS], out)
-    assert res.code == 0, res.stderr
-    return out
+    return _reference(tmp_path_factory, helpers, "ship", SHIP, SHIP_ARGS)
 
 
 def test_closed_scene_restart_is_bit_identical(dam_reference, tmp_path, helpers):

@@ -41,6 +41,13 @@ def _snapshots(d):
     return sorted(p.name for p in (d / "snapshots").glob("particles_*.h5"))
 
 
+def _restart(ref, out, ranks):
+    """``ref`` copied to ``out`` without its newest checkpoint, restarted there on ``ranks`` ranks."""
+    _from_older(ref, out)
+    _run(ranks, ["run", "--restart", out, "--quiet", "--threads", "1"])
+    return out
+
+
 def _bit_identical(a, b):
     assert _snapshots(a) == _snapshots(b) and len(_snapshots(a)) >= 3
     for name in _snapshots(a):
@@ -75,29 +82,17 @@ def test_dam_break_restart_on_two_ranks_is_bit_identical_and_on_one_agrees(tmp_p
     t, step, state, run = read_checkpoint(checkpoint_paths(ref)[-1])
     assert len(state["ranks"]) == 2 and run["ranks"] == 2
     assert sum(p["fluid"]["@component"]["x"].shape[0] for p in state["ranks"]) == 400
-    same = tmp_path / "same"
-    _from_older(ref, same)
-    _run(2, ["run", "--restart", same, "--quiet", "--threads", "1"])
-    _bit_identical(ref, same)
-    one = tmp_path / "one"
-    _from_older(ref, one)
-    _run(1, ["run", "--restart", one, "--quiet", "--threads", "1"])
-    _agree(ref, one)
+    _bit_identical(ref, _restart(ref, tmp_path / "same", 2))
+    _agree(ref, _restart(ref, tmp_path / "one", 1))
 
 
 def test_serial_checkpoint_continues_on_two_ranks(tmp_path):
     ref = tmp_path / "ref1"
     _run(1, ["run", DAM, "--out", ref, *DAM_ARGS])
-    two = tmp_path / "two"
-    _from_older(ref, two)
-    _run(2, ["run", "--restart", two, "--quiet", "--threads", "1"])
-    _agree(ref, two)
+    _agree(ref, _restart(ref, tmp_path / "two", 2))
 
 
 def test_ship_scene_with_probes_restart_on_two_ranks_is_bit_identical(tmp_path):
     ref = tmp_path / "ship2"
     _run(2, ["run", SHIP, "--out", ref, *SHIP_ARGS])
-    same = tmp_path / "same"
-    _from_older(ref, same)
-    _run(2, ["run", "--restart", same, "--quiet", "--threads", "1"])
-    _bit_identical(ref, same)
+    _bit_identical(ref, _restart(ref, tmp_path / "same", 2))
