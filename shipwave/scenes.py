@@ -42,13 +42,18 @@ def build_scene(cfg) -> Scene:
     h = num.h_over_dx * num.dx
     g_abs = math.sqrt(sum(g * g for g in phys.gravity))
     eos = LinearEOS(phys.c0, phys.rho0)
-    blocks, first = [], 0
-    for b in cfg.fluid:
-        blk = hydrostatic_block(np.array(b.min), np.array(b.max), num.dx, phys.rho0, phys.c0, g_abs, first_id=first)
-        first += blk.n
-        blocks.append(blk)
+    if cfg.multi_resolution is not None:  # two lattices (no bodies: the scene check refuses them)
+        fluid, _ = two_band_fluid(cfg, g_abs)
+    else:
+        blocks, first = [], 0
+        for b in cfg.fluid:
+            blk = hydrostatic_block(np.array(b.min), np.array(b.max), num.dx, phys.rho0, phys.c0, g_abs,
+                                    first_id=first)
+            first += blk.n
+            blocks.append(blk)
+        fluid = concatenate(blocks)
     bodies = body_elements(cfg)
-    fluid = remove_inside(concatenate(blocks), bodies, num.body_fill_gap * num.dx)
+    fluid = remove_inside(fluid, bodies, num.body_fill_gap * num.dx)
     walls = None
     if cfg.walls:
         walls = MirrorWalls([WallPlane.of(w.axis, w.side, w.position) for w in cfg.walls], phys.gravity)
@@ -78,3 +83,41 @@ def build_scene(cfg) -> Scene:
 
         return open_channel_scene(cfg, scene)
     return scene
+
+
+def two_band_fluid(cfg, g_abs, first_id=0):
+    """The fluid blocks of a ``multi_resolution:`` scene as two lattices (the seed's section V.B): fine
+    particles at dx from the interface ``z_i`` = still-water level minus a whole number of fine layers
+    (``band_depth`` rounded) up to the level, coarse particles below at about ``ratio`` x dx -- per axis
+    a whole number of layers across the block, so the lattice fills it with no gap at the walls or the
+    interface (the interface gap is (dx + dz_coarse)/2, each lattice's half spacing).  Hydrostatic
+    state below the level, each particle's mass rho x its own cell volume.  Returns
+    ``(FluidParticles, record)`` with the particles per band and the spacings for run.json."""
+    num, phys, mr = cfg.numerics, cfg.physics, cfg.multi_resolution
+    dx = num.dx
+    level = cfg.still_water_level
+    n_fine = int(round(mr.band_depth / dx))
+    z_i = level - n_fine * dx
+    blocks, first, n_f, n_c, spacings = [], first_id, 0, 0, []
+    for b in cfg.fluid:
+        lo, hi = np.array(b.min, dtype=float), np.array(b.max, dtype=float)
+        if hi[2] > z_i:  # the fine band
+            flo = lo.copy()
+            flo[2] = max(lo[2], z_i)
+            blk = hydrostatic_block(flo, hi, dx, phys.rho0, phys.c0, g_abs, first_id=first, z_surface=level)
+            blocks.append(blk)
+            first += blk.n
+            n_f += blk.n
+        if lo[2] < z_i:  # the coarse lattice below
+            chi = hi.copy()
+            chi[2] = min(hi[2], z_i)
+            size = chi - lo
+            spacing = size / np.maximum(1, np.round(size / (mr.ratio * dx)))
+            blk = hydrostatic_block(lo, chi, spacing, phys.rho0, phys.c0, g_abs, first_id=first, z_surface=level)
+            blocks.append(blk)
+            first += blk.n
+            n_c += blk.n
+            spacings.append(spacing.tolist())
+    record = {"particles_per_band": {"fine": n_f, "coarse": n_c}, "interface_z": z_i,
+              "band_depth": n_fine * dx, "fine_spacing": dx, "coarse_spacing": spacings, "ratio": mr.ratio}
+    return concatenate(blocks), record

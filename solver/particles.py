@@ -45,30 +45,36 @@ class FluidParticles:
 
 
 def lattice_block(lo, hi, dx) -> np.ndarray:
-    """Cubic-lattice points filling the box [lo, hi] with spacing dx, first plane at lo + dx/2."""
+    """Lattice points filling the box [lo, hi] with spacing dx (a number, or one per axis), first plane at
+    lo + dx/2."""
+    spacing = np.broadcast_to(np.asarray(dx, dtype=float), (3,))
     axes = []
     for a in range(3):
-        n = int(np.floor((hi[a] - lo[a]) / dx + 1e-9))
-        axes.append(lo[a] + dx * (0.5 + np.arange(n)))
+        n = int(np.floor((hi[a] - lo[a]) / spacing[a] + 1e-9))
+        axes.append(lo[a] + spacing[a] * (0.5 + np.arange(n)))
     gx, gy, gz = np.meshgrid(*axes, indexing="ij")
     return np.column_stack((gx.ravel(), gy.ravel(), gz.ravel()))
 
 
-def hydrostatic_block(lo, hi, dx, rho0, c0, g_abs, first_id=0) -> FluidParticles:
-    """A fluid block at rest with hydrostatic pressure below its top face.
+def hydrostatic_block(lo, hi, dx, rho0, c0, g_abs, first_id=0, z_surface=None) -> FluidParticles:
+    """A fluid block at rest with hydrostatic pressure below the free surface ``z_surface`` (default:
+    the block's top face).
 
-    :math:`p = \\rho_0 g (z_{top} - z)`, :math:`\\rho = \\rho_0 + p/c_0^2`,
-    :math:`m = \\rho\\,\\Delta x^3` (so each volume is exactly dx^3 at t = 0).
+    :math:`p = \\rho_0 g (z_{s} - z)`, :math:`\\rho = \\rho_0 + p/c_0^2`,
+    :math:`m = \\rho\\,V` with :math:`V = \\Delta x^3` (or the product of the three spacings when ``dx``
+    gives one per axis), so each volume is exactly the lattice cell at t = 0.
     """
     x = lattice_block(lo, hi, dx)
-    p = rho0 * g_abs * (hi[2] - x[:, 2])
+    z_s = hi[2] if z_surface is None else z_surface
+    p = rho0 * g_abs * (z_s - x[:, 2])
     rho = rho0 + p / c0**2
     n = x.shape[0]
+    cell = dx**3 if np.ndim(dx) == 0 else float(np.prod(np.asarray(dx, dtype=float)))
     return FluidParticles(
         x=x,
         v=np.zeros((n, 3)),
         rho=rho,
-        m=rho * dx**3,
+        m=rho * cell,
         id=np.arange(first_id, first_id + n, dtype=np.int64),
     )
 

@@ -49,6 +49,9 @@ fluid:                             # required, >= 1 block, filled on a cubic lat
 #   damping_time: null             #   s, > 0; null -> 10 h/c0; not with open_boundaries
 # packing: null                    # optional, default null: particles packed next to the bodies before t = 0
 #   iterations: 60                 #   1-10000; needs bodies; runs before relaxation (open channel: before the ramp)
+# multi_resolution: null           # optional, default null: two bands (fine under the surface, coarse below)
+#   band_depth: 0.1                #   m below the still-water level, >= 3h (whole fine layers); REQUIRED
+#   ratio: 1.5                     #   coarse / fine spacing, 1-2; still water, no bodies or open boundaries yet
 # extract: {}                      # optional: the settings of `shipwave extract` for this scene (its options win)
 #   mean_window: null              #   [t0, t1] s of the time-mean elevation, t0 < t1 <= t_end; null: 2nd half
 #   cuts: []                       #   y [m] of the longitudinal wave cuts; []: one mid-domain

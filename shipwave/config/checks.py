@@ -25,6 +25,7 @@ def semantic_problems(d: dict, scale: float) -> list[Problem]:
     probs += _body_problems(d)
     probs += _relaxation_problems(d)
     probs += _packing_problems(d)
+    probs += _multi_resolution_problems(d)
     probs += _extract_problems(d)
     if not probs:  # c0 derivation needs sane fluid blocks
         probs += _c0_problems(d)
@@ -64,6 +65,40 @@ def _extract_problems(d: dict) -> list[Problem]:
     if w is not None and not w[0] < w[1]:
         return [Problem(("extract", "mean_window"), f"is [{w[0]:g}, {w[1]:g}] s, which is not a window t0 < t1",
                         "give [t0, t1] with t0 < t1, or null for the second half of the run")]
+    return []
+
+
+def _multi_resolution_problems(d: dict) -> list[Problem]:
+    mr = d.get("multi_resolution")
+    if mr is None:
+        return []
+    from .model import still_water_level
+
+    key = ("multi_resolution",)
+    if d.get("bodies"):
+        return [Problem(key, "is not available with bodies yet (the surface-element wall terms across the "
+                        "band interface are not built)", "remove multi_resolution:, or the bodies")]
+    if d.get("open_boundaries") is not None:
+        return [Problem(key, "is not available with open_boundaries yet (the inflow buffer feeding both "
+                        "lattices is not built)", "remove multi_resolution:, or run a closed scene")]
+    level = still_water_level(d)
+    if level is None:
+        return [Problem(key, "needs still water: one common top of the fluid blocks and gravity along -z "
+                        "(the band lies under that level)", "give the fluid blocks one top, or remove "
+                        "multi_resolution:")]
+    nu = d["numerics"]
+    dx, h = nu["dx"], nu["h_over_dx"] * nu["dx"]
+    support = 3.0 * h
+    n_fine = round(mr["band_depth"] / dx)
+    if n_fine * dx < support * (1 - 1e-9):
+        return [Problem(key + ("band_depth",), f"{mr['band_depth']:g} m holds {n_fine} fine layers of dx = {dx:g} m "
+                        f"({n_fine * dx:g} m), thinner than one kernel support 3h = {support:g} m: the surface "
+                        "particles would reach the coarse band", f"give band_depth >= {support:g} m")]
+    bottom = min(b["box"]["min"][2] for b in d["fluid"])
+    if level - n_fine * dx < bottom + mr["ratio"] * dx * (1 - 1e-9):
+        return [Problem(key + ("band_depth",), f"{mr['band_depth']:g} m leaves no coarse layer under the band "
+                        f"(the water is {level - bottom:g} m deep)", "give a shallower band, or remove "
+                        "multi_resolution: (one resolution)")]
     return []
 
 

@@ -194,6 +194,17 @@ class Packing:
 
 
 @dataclass(frozen=True)
+class MultiResolution:
+    """Two-band layout (``multi_resolution:``): fine band ``band_depth`` [m] under the still-water level,
+    coarse spacing ``ratio`` x dx below (shipwave.scenes.two_band_fluid)."""
+    band_depth: float
+    ratio: float
+
+    def to_dict(self) -> dict:
+        return {"band_depth": self.band_depth, "ratio": self.ratio}
+
+
+@dataclass(frozen=True)
 class ExtractSettings:
     """Free-surface product settings of ``extract:`` (shipwave extract; None = the documented default)."""
     mean_window: Any = None  # (t0, t1) s, or None (the second half of the run)
@@ -221,6 +232,7 @@ class SceneConfig:
     open_boundaries: Any = None  # OpenBoundariesConfig or None (closed scene)
     relaxation: Any = None       # Relaxation or None (start from the lattice)
     packing: Any = None          # Packing or None (no packing)
+    multi_resolution: Any = None  # MultiResolution or None (one resolution)
     extract: ExtractSettings = field(default_factory=ExtractSettings)
     scale: float = 1.0           # dx multiplier that was applied
     overrides: tuple[tuple[str, Any], ...] = field(default=(), compare=False, hash=False)
@@ -258,6 +270,8 @@ class SceneConfig:
             out["relaxation"] = self.relaxation.to_dict()
         if self.packing is not None:
             out["packing"] = self.packing.to_dict()
+        if self.multi_resolution is not None:
+            out["multi_resolution"] = self.multi_resolution.to_dict()
         if provenance:
             out["provenance"] = {
                 "source": str(self.source),

@@ -359,6 +359,37 @@ properties:
         description: "Packing iterations, 1-10000 (each moves a particle by at most 0.05 dx). Default 60."
         x-fix: "give a whole number of iterations, e.g. 60"
         examples: [60]
+  multi_resolution:
+    type: [object, "null"]
+    default: null
+    additionalProperties: false
+    required: [band_depth]
+    description: >-
+      Two-band layout (seed section V.B; one smoothing length everywhere, so only the particle
+      spacing, mass and volume change, V = m/rho entering every sum): fine particles at numerics.dx
+      from band_depth below the still-water level up to it, coarse particles at ratio x dx below,
+      h = h_over_dx x dx in both.  The band holds a whole number of fine layers (band_depth rounded
+      to it) and must be at least one kernel support (3h) thick; the coarse lattice fills the rest of
+      each block exactly (its spacing per axis adjusted to a whole number of layers).  Needs still
+      water (one common top of the fluid blocks); not available yet with bodies or open_boundaries.
+      Optional; default null (one resolution).
+    x-fix: "give {band_depth: METRES, ratio: 1.5}, or null for one resolution"
+    examples: [{band_depth: 0.1, ratio: 1.5}]
+    properties:
+      band_depth:
+        type: number
+        exclusiveMinimum: 0
+        description: "Depth of the fine band below the still-water level, m (at least 3h)."
+        x-fix: "give the band's depth in metres, at least one kernel support (3 h)"
+        examples: [0.1]
+      ratio:
+        type: number
+        minimum: 1
+        maximum: 2
+        default: 1.5
+        description: "Coarse spacing / fine spacing, 1-2 (the seed: 1.5). Default 1.5."
+        x-fix: "give a ratio between 1 and 2, e.g. 1.5"
+        examples: [1.5]
   extract:
     type: object
     additionalProperties: false

@@ -20,8 +20,8 @@ import yaml
 from .checks import derive_c0, scene_warnings, semantic_problems
 from .errors import Problem, SceneError, a_type_name, join_path, show
 from .limits import magnitude_problems
-from .model import (AXES, Body, Domain, ExtractSettings, FluidBlock, Probe, Numerics, OpenBoundariesConfig,
-                    Packing, Physics, Relaxation, RunSettings, SceneConfig, Wall)
+from .model import (AXES, Body, Domain, ExtractSettings, FluidBlock, MultiResolution, Probe, Numerics,
+                    OpenBoundariesConfig, Packing, Physics, Relaxation, RunSettings, SceneConfig, Wall)
 from .schema import fill_defaults, schema_problems
 from .yaml_io import _SceneLoader, read_scene_yaml
 
@@ -222,6 +222,9 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
         damping_time=None if rx["damping_time"] is None else float(rx["damping_time"]))
     pk = d.get("packing")
     packing = None if pk is None else Packing(iterations=int(pk["iterations"]))
+    mr = d.get("multi_resolution")
+    multi_resolution = None if mr is None else MultiResolution(band_depth=float(mr["band_depth"]),
+                                                               ratio=float(mr["ratio"]))
     ph = d["physics"]
     c0_derived = ph["c0"] is None
     physics = Physics(rho0=float(ph["rho0"]), gravity=_v3(ph["gravity"]),
@@ -245,7 +248,7 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
                        fluid=fluid, physics=physics, numerics=numerics, run=settings,
                        source=source, scale=scale, overrides=applied, bodies=bodies, probes=probes,
                        open_boundaries=open_boundaries, relaxation=relaxation,
-                       packing=packing, extract=extract)
+                       packing=packing, extract=extract, multi_resolution=multi_resolution)
 
 
 def _body(b: dict, source: Path) -> Body:

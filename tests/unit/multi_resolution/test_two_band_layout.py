@@ -1,0 +1,76 @@
+"""Two-band layout (``multi_resolution:``): fine particles in a band under the still-water level, coarse
+particles below, one smoothing length; the lattices fill each block exactly, without gap or overlap,
+in the hydrostatic state with each particle's own volume; bad settings are refused with the key."""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from shipwave.config import SceneError, load_scene
+from shipwave.scenes import build_scene, two_band_fluid
+
+CASES = Path(__file__).resolve().parents[3] / "config" / "cases"
+TANK = CASES / "hydrostatic_tank.yaml"  # 0.2 x 0.2 m, depth 0.2 m
+
+
+def _tank(scale=2.0, **mr):
+    return load_scene(TANK, scale=scale, overrides={"multi_resolution": {"band_depth": 0.08, **mr}})
+
+
+def test_bands_fill_the_block_exactly():
+    cfg = _tank()
+    fluid, rec = two_band_fluid(cfg, 9.81)
+    dx = cfg.numerics.dx
+    assert rec["band_depth"] == pytest.approx(0.08) and rec["interface_z"] == pytest.approx(0.12)
+    V = fluid.m / fluid.rho
+    assert V.sum() == pytest.approx(0.2**3, rel=1e-12)  # the volumes tile the block
+    fine = fluid.x[:, 2] > rec["interface_z"]
+    assert fine.sum() == rec["particles_per_band"]["fine"] == 10 * 10 * 4
+    assert (~fine).sum() == rec["particles_per_band"]["coarse"] == 7 * 7 * 4
+    np.testing.assert_allclose(V[fine], dx**3, rtol=1e-12)
+    sx, sy, sz = rec["coarse_spacing"][0]
+    assert sx == pytest.approx(0.2 / 7) and sz == pytest.approx(0.03) and 1.4 < sx / dx < 1.5
+    np.testing.assert_allclose(V[~fine], sx * sy * sz, rtol=1e-12)
+    # each lattice's outer layer lies half its spacing inside the walls and the interface: no gap, no overlap
+    zc, zf = fluid.x[~fine, 2], fluid.x[fine, 2]
+    assert zc.min() == pytest.approx(sz / 2) and zc.max() == pytest.approx(0.12 - sz / 2)
+    assert zf.min() == pytest.approx(0.12 + dx / 2) and zf.max() == pytest.approx(0.2 - dx / 2)
+    assert fluid.x[~fine, 0].max() == pytest.approx(0.2 - sx / 2)
+    assert len(np.unique(fluid.id)) == fluid.n
+
+
+def test_hydrostatic_state_and_one_smoothing_length():
+    cfg = _tank()
+    scene = build_scene(cfg)
+    g, rho0, c0 = 9.81, cfg.physics.rho0, cfg.physics.c0
+    p = scene.eos.pressure(scene.fluid.rho)
+    np.testing.assert_allclose(p, rho0 * g * (0.2 - scene.fluid.x[:, 2]), rtol=1e-9, atol=1e-9)
+    assert scene.h == pytest.approx(cfg.numerics.h_over_dx * cfg.numerics.dx)
+    assert scene.fluid.n == 596
+
+
+def test_band_rounded_to_whole_fine_layers_at_any_scale():
+    cfg = _tank(scale=1.5)  # dx = 0.015: 0.08 m -> 5 layers = 0.075 m
+    _, rec = two_band_fluid(cfg, 9.81)
+    assert rec["band_depth"] == pytest.approx(0.075)
+
+
+@pytest.mark.parametrize("over, key, text", [
+    ({"multi_resolution": {"band_depth": 0.03}}, "multi_resolution.band_depth", "kernel support"),
+    ({"multi_resolution": {"band_depth": 0.19}}, "multi_resolution.band_depth", "no coarse layer"),
+    ({"multi_resolution": {"band_depth": 0.08, "ratio": 2.5}}, "multi_resolution.ratio", "2"),
+    ({"multi_resolution": {"band_depth": 0.08}, "fluid": [{"box": {"min": [0, 0, 0], "max": [0.1, 0.2, 0.2]}},
+                                                       {"box": {"min": [0.1, 0, 0], "max": [0.2, 0.2, 0.15]}}]},
+     "multi_resolution", "still water"),
+])
+def test_bad_settings_are_refused_with_the_key(over, key, text):
+    with pytest.raises(SceneError) as err:
+        load_scene(TANK, scale=2.0, overrides=over)
+    assert key in str(err.value) and text in str(err.value) and "Fix:" in str(err.value)
+
+
+def test_refused_with_bodies_and_open_boundaries():
+    with pytest.raises(SceneError, match="not available with bodies"):
+        load_scene(CASES / "hydrostatic_box.yaml", overrides={"multi_resolution": {"band_depth": 0.1}})
+    with pytest.raises(SceneError, match="not available with open_boundaries"):
+        load_scene(CASES / "open_channel_ci.yaml", overrides={"multi_resolution": {"band_depth": 0.05}})
