@@ -7,7 +7,10 @@ Gaussian kernel at h/dx = 1.33, the four delta-SPH terms of the seed.  For each
 Verlet skin (fraction of the support radius) and thread count it reports the
 median time of the table build, of pass 1 and of pass 2, the pair evaluations per
 second of each pass (pairs inside the support), and the candidates per pair that
-the skin costs.  Also the cost of one scalar ``exp`` (why the Gaussian is tabulated).
+the skin costs.  Also the cost of one scalar ``exp`` (why the Gaussian is tabulated), and, per
+thread count, the plain reference gather of ``benchmarks/reference_gather.py`` on the same particles
+(int64 CSR within the support, ``math.exp`` in the loop) with the solver's passes' speed as a ratio of
+it: the yardstick every tuning is measured against, on whichever CPU runs it (its model is recorded).
 """
 import argparse
 import json
@@ -21,6 +24,7 @@ import numba
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # reference_gather beside this script
 
 
 def median_time(fn, repeats):
@@ -84,6 +88,14 @@ def main(argv=None):
     gp = make_gradient_pass(k.grad_factor)
     drho, acc = np.zeros(n), np.zeros((n, 3))
     npairs, fb, g2 = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int8), np.zeros((n, 3))
+    from reference_gather import csr_neighbours, reference_pass1, reference_pass2
+
+    from solver.io.run_record import cpu_model
+
+    start, nbr = csr_neighbours(x, R)
+    gr, fbr, drr, acr = np.zeros((n, 3)), np.zeros(n, dtype=np.int8), np.zeros(n), np.zeros((n, 3))
+    dhc, ahc = 0.1 * h * c.c0, 0.01 * h * c.c0 * c.rho0
+    reference = {}
     _exp_loop(10)
     t0 = time.perf_counter()
     _exp_loop(10**8)
@@ -91,6 +103,11 @@ def main(argv=None):
     rows = []
     for nt in args.threads:
         numba.set_num_threads(nt)
+        r1 = median_time(lambda: reference_pass1(x, rho, V, start, nbr, h, gr, fbr), args.repeats)
+        r2 = median_time(lambda: reference_pass2(x, v, rho, p, V, grad, start, nbr, h, dhc, ahc, drr, acr),
+                         args.repeats)
+        P_ref = int(np.diff(start).sum()) - n  # pairs inside the support, self excluded
+        reference[nt] = {"pass1_Mpairs_s": P_ref / r1 / 1e6, "pass2_Mpairs_s": P_ref / r2 / 1e6}
         for skin in args.skins:
             reach = R * (1 + skin)
             first = build_table(x, x, reach, width_hint=400)  # sizes the next builds, as the solver's rebuilds
@@ -106,18 +123,25 @@ def main(argv=None):
                          "candidates_per_pair": tab.n_entries / P, "build_s": tb, "pass1_s": t1, "pass2_s": t2,
                          "pass1_Mpairs_s": P / t1 / 1e6, "pass2_Mpairs_s": P / t2 / 1e6,
                          "both_passes_Mpairs_s": 2 * P / (t1 + t2) / 1e6,
-                         "table_bytes_per_particle": tab.nbytes() / n})
+                         "table_bytes_per_particle": tab.nbytes() / n,
+                         "pass1_over_reference": P / t1 / 1e6 / reference[nt]["pass1_Mpairs_s"],
+                         "pass2_over_reference": P / t2 / 1e6 / reference[nt]["pass2_Mpairs_s"]})
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps({"command": "python benchmarks/bench_passes.py " + " ".join(argv or sys.argv[1:]),
-                                          "scalar_exp_ns": exp_ns, "rows": rows}, indent=2))
+                                          "cpu": cpu_model(), "scalar_exp_ns": exp_ns,
+                                          "reference_gather": reference, "rows": rows}, indent=2))
     print(f"scalar exp: {exp_ns:.1f} ns;  n = {n}, pairs/particle = {rows[0]['pairs_per_particle']:.0f}")
-    print("| threads | skin | candidates/pair | build [s] | pass 1 [Mpairs/s] | pass 2 [Mpairs/s] | both [Mpairs/s] | table B/particle |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| threads | skin | candidates/pair | build [s] | pass 1 [Mpairs/s] | pass 2 [Mpairs/s] | both [Mpairs/s] | "
+          "table B/particle | pass 1 / 2 over the reference gather |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['threads']} | {r['skin']:.2f} | {r['candidates_per_pair']:.2f} | {r['build_s']:.3f} | "
               f"{r['pass1_Mpairs_s']:.0f} | {r['pass2_Mpairs_s']:.0f} | {r['both_passes_Mpairs_s']:.0f} | "
-              f"{r['table_bytes_per_particle']:.0f} |")
+              f"{r['table_bytes_per_particle']:.0f} | {r['pass1_over_reference']:.2f} / {r['pass2_over_reference']:.2f} |")
+    for nt, ref in reference.items():
+        print(f"reference gather, {nt} thread(s): pass 1 {ref['pass1_Mpairs_s']:.0f}, pass 2 {ref['pass2_Mpairs_s']:.0f} Mpairs/s")
     return 0
+
 
 
 if __name__ == "__main__":

@@ -19,20 +19,15 @@ Also particle-steps/s and the CPU model.  Writes benchmarks/results/ship_step.js
 import argparse
 import json
 import os
-import platform
 import statistics
 import time
 from dataclasses import replace
 from pathlib import Path
 
+from solver.io.run_record import cpu_model
+
 ROOT = Path(__file__).resolve().parents[1]
 
-
-def cpu_model():
-    try:
-        return next(ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo") if ln.startswith("model name"))
-    except (OSError, StopIteration):
-        return platform.processor()
 
 
 def cpu_flags():

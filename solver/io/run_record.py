@@ -83,13 +83,23 @@ def git_revision(root: str | os.PathLike | None = None) -> dict | None:
             "dirty": None if status is None else bool(status.strip())}
 
 
+def cpu_model() -> str | None:
+    """The processor's model name (``/proc/cpuinfo``; ``platform.processor()`` elsewhere): the machines a
+    benchmark or a run may land on differ (AVX-512 Xeon, AVX2-only EPYC), so records carry it."""
+    try:
+        with open("/proc/cpuinfo") as fh:
+            return next(ln.split(":", 1)[1].strip() for ln in fh if ln.startswith("model name"))
+    except (OSError, StopIteration):
+        return platform.processor() or None
+
+
 def provenance() -> dict[str, Any]:
     """Describe the current process for the run record.
 
     Returns
     -------
     dict
-        Keys: ``python`` (version), ``python_executable``, ``platform``,
+        Keys: ``python`` (version), ``python_executable``, ``platform``, ``cpu`` (:func:`cpu_model`),
         ``hostname``, ``pid``, ``cwd``, ``versions`` (dict with ``numpy``,
         ``numba``, ``h5py`` and -- only if installed -- ``mpi4py``),
         ``git`` (see :func:`git_revision`, may be None), ``argv`` (list)
@@ -103,6 +113,7 @@ def provenance() -> dict[str, Any]:
         "python": platform.python_version(),
         "python_executable": sys.executable,
         "platform": platform.platform(),
+        "cpu": cpu_model(),
         "hostname": socket.gethostname(),
         "pid": os.getpid(),
         "cwd": os.getcwd(),

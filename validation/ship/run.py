@@ -27,6 +27,8 @@ from pathlib import Path
 
 import numpy as np
 
+from solver.io.run_record import cpu_model
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
@@ -71,13 +73,6 @@ def startup(diag, L, g):
     return out
 
 
-def _cpu_model():
-    try:
-        return next(ln.split(":", 1)[1].strip() for ln in open("/proc/cpuinfo") if ln.startswith("model name"))
-    except (OSError, StopIteration):
-        import platform
-
-        return platform.processor()
 
 
 def _effective_reynolds(rec, U, L):
@@ -151,7 +146,7 @@ def main(argv=None):
         "startup": startup(diag, L, cfg.physics.g),
         "n_particles": rec.get("n_particles"), "steps": rec.get("steps"), "wall_time_s": rec.get("wall_time_s"),
         "threads": threads, "core_hours": (rec.get("wall_time_s") or 0) * (threads or 2) / 3600.0,
-        "cpu": _cpu_model(),
+        "cpu": cpu_model(),
         "run_command": argv, "overrides": ((rec.get("scene_config") or {}).get("provenance") or {}).get("overrides"),
         **_effective_reynolds(rec, fn * math.sqrt(cfg.physics.g * L), L),
     })
