@@ -95,7 +95,7 @@ def write_metrics(path, metrics):
 
 
 def front_convergence(runs, a, g=9.81, z_max=Z_MAX):
-    """The surge front judged by its convergence to its own Richardson limit, and that limit's gap to
+    r"""The surge front judged by its convergence to its own Richardson limit, and that limit's gap to
     Martin & Moyce (reported, not tuned away).
 
     ``runs``: ``[(dx, t, x_front), ...]`` of one case at several resolutions (the same output times).
