@@ -52,6 +52,12 @@ def observed_order(rows, key="profile_nrms"):
     return sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
 
 
+def _monotone(rows, key="profile_nrms"):
+    """Whether the error is lower at every finer resolution (rows coarse to fine); None below two."""
+    e = [r[key] for r in rows if r.get(key) is not None]
+    return None if len(e) < 2 else all(b < a for a, b in zip(e, e[1:]))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("metrics", nargs="+", help="metrics.json of validation/ship/run.py, one per resolution")
@@ -67,6 +73,7 @@ def main(argv=None):
         dx_t = finest["dx"] * (args.target / finest["profile_nrms"]) ** (1.0 / p)
     out = {"rows": rows, "observed_order_profile": p, "target_profile_nrms": args.target,
            "dx_for_target": dx_t, "falls_with_dx": None if p is None else p > 0,
+           "falls_at_every_refinement": _monotone(rows),
            "note": None if len(rows) >= 3 else f"{len(rows)} resolution(s): the order needs at least two, "
                                                  "the acceptance three"}
     Path(args.out).write_text(json.dumps(out, indent=1) + "\n")
