@@ -54,37 +54,17 @@ def main(argv=None):
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "passes.json"))
     args = ap.parse_args(argv)
 
-    from solver.kernels import get_kernel
-    from solver.neighbours import CellGrid, build_table, cell_order
-    from solver.particles import lattice_block
-    from solver.rhs.force_pass import fuse_bodies, fuse_pairs, make_force_pass
-    from solver.rhs.gradient_pass import make_gradient_pass
-    from solver.terms import AntuonoDensityDiffusion, ArtificialViscosity, Continuity, PressureGradient
-    from solver.terms._base import Constants
+    from reference_gather import jittered_cube, seed_pass2
 
-    dx = 0.01
-    h = 1.33 * dx
-    k = get_kernel("gaussian")
-    R = k.support * h
-    x = lattice_block(np.zeros(3), np.full(3, args.n_side * dx), dx)
-    rng = np.random.default_rng(0)
-    x += rng.uniform(-0.05, 0.05, x.shape) * dx
-    _, _, order = cell_order(x, CellGrid.covering(x, R))
-    x = np.ascontiguousarray(x[order])
-    n = len(x)
-    V = np.full(n, dx**3)
-    v = rng.normal(size=(n, 3))
-    rho = 1000 + rng.normal(size=n)
-    p = 400.0 * (rho - 1000)
+    from solver.kernels import get_kernel
+    from solver.neighbours import build_table
+    from solver.rhs.gradient_pass import make_gradient_pass
+
+    cs, rng = jittered_cube(args.n_side)
+    x, n, V, v, rho, p, h, R = (cs[k] for k in ("x", "n", "V", "v", "rho", "p", "h", "R"))
     grad = rng.normal(size=(n, 3))
-    c = Constants(h, 20.0, 1000.0)
-    terms = [Continuity(), AntuonoDensityDiffusion(0.1), PressureGradient(), ArtificialViscosity(0.01)]
-    pairs, par = [], []
-    for t in terms:
-        pairs.append(type(t).make_pair(len(par)))
-        par += t.param_values(c)
-    par = np.array(par + [0.0])
-    fp = make_force_pass(k.grad_factor, fuse_pairs(pairs), fuse_bodies([]))
+    k = get_kernel("gaussian")
+    fp, par = seed_pass2(h, cs["c0"], cs["rho0"])
     gp = make_gradient_pass(k.grad_factor)
     drho, acc = np.zeros(n), np.zeros((n, 3))
     npairs, fb, g2 = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int8), np.zeros((n, 3))
@@ -94,7 +74,7 @@ def main(argv=None):
 
     start, nbr = csr_neighbours(x, R)
     gr, fbr, drr, acr = np.zeros((n, 3)), np.zeros(n, dtype=np.int8), np.zeros(n), np.zeros((n, 3))
-    dhc, ahc = 0.1 * h * c.c0, 0.01 * h * c.c0 * c.rho0
+    dhc, ahc = 0.1 * h * cs["c0"], 0.01 * h * cs["c0"] * cs["rho0"]
     reference = {}
     _exp_loop(10)
     t0 = time.perf_counter()

@@ -27,7 +27,46 @@ from solver.kernels.gaussian import SIGMA, SUPPORT
 from solver.rhs.gradient_pass import LAMBDA_MIN, MIN_NEIGHBOURS
 from solver.rhs.linalg3 import sym3_inverse, sym3_min_eigenvalue
 
-__all__ = ["csr_neighbours", "reference_pass1", "reference_pass2"]
+__all__ = ["csr_neighbours", "reference_pass1", "reference_pass2", "jittered_cube", "seed_pass2"]
+
+
+def jittered_cube(n_side, dx=0.01, h_over_dx=1.33, jitter=0.05, seed=0, c0=20.0, rho0=1000.0):
+    """The particles of the pass benchmarks: an n_side^3 lattice, +-``jitter`` dx noise, sorted by cell,
+    random velocities and densities about rho0 with the linear EOS.  Returns ``(case dict, rng)``."""
+    from solver.kernels import get_kernel
+    from solver.neighbours import CellGrid, cell_order
+    from solver.particles import lattice_block
+
+    h = h_over_dx * dx
+    R = get_kernel("gaussian").support * h
+    x = lattice_block(np.zeros(3), np.full(3, n_side * dx), dx)
+    rng = np.random.default_rng(seed)
+    x += rng.uniform(-jitter, jitter, x.shape) * dx
+    _, _, order = cell_order(x, CellGrid.covering(x, R))
+    x = np.ascontiguousarray(x[order])
+    n = len(x)
+    v = rng.normal(size=(n, 3))
+    rho = rho0 + rng.normal(size=n)
+    case = {"x": x, "n": n, "V": np.full(n, dx**3), "v": v, "rho": rho, "p": c0**2 * (rho - rho0), "h": h,
+            "R": R, "dx": dx, "c0": c0, "rho0": rho0}
+    return case, rng
+
+
+def seed_pass2(h, c0, rho0, delta=0.1, alpha=0.01):
+    """The solver's pass 2 for the seed's four terms (continuity, Antuono's δ-term, pressure, α viscosity)
+    with the Gaussian kernel: ``(force_pass, params)``."""
+    from solver.kernels import get_kernel
+    from solver.rhs.force_pass import fuse_bodies, fuse_pairs, make_force_pass
+    from solver.terms import AntuonoDensityDiffusion, ArtificialViscosity, Continuity, PressureGradient
+    from solver.terms._base import Constants
+
+    c = Constants(h, c0, rho0)
+    pairs, par = [], []
+    for t in (Continuity(), AntuonoDensityDiffusion(delta), PressureGradient(), ArtificialViscosity(alpha)):
+        pairs.append(type(t).make_pair(len(par)))
+        par += t.param_values(c)
+    fp = make_force_pass(get_kernel("gaussian").grad_factor, fuse_pairs(pairs), fuse_bodies([]))
+    return fp, np.array(par + [0.0])
 
 
 def csr_neighbours(x, reach):

@@ -8,44 +8,25 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "benchmarks"))
-from reference_gather import csr_neighbours, reference_pass1, reference_pass2  # noqa: E402
+from reference_gather import csr_neighbours, jittered_cube, reference_pass1, reference_pass2, seed_pass2  # noqa: E402
 
 from solver.kernels import get_kernel  # noqa: E402
-from solver.neighbours import CellGrid, build_table, cell_order  # noqa: E402
-from solver.particles import lattice_block  # noqa: E402
-from solver.rhs.force_pass import fuse_bodies, fuse_pairs, make_force_pass  # noqa: E402
+from solver.neighbours import build_table  # noqa: E402
 from solver.rhs.gradient_pass import make_gradient_pass  # noqa: E402
-from solver.terms import AntuonoDensityDiffusion, ArtificialViscosity, Continuity, PressureGradient  # noqa: E402
-from solver.terms._base import Constants  # noqa: E402
 
 
 def test_reference_gather_equals_the_solver_passes():
-    dx, h, c0, rho0, delta, alpha = 0.01, 0.0133, 20.0, 1000.0, 0.1, 0.01
+    delta, alpha = 0.1, 0.01
+    cs, _ = jittered_cube(12, seed=1)
+    x, n, V, v, rho, p, h, R = (cs[k] for k in ("x", "n", "V", "v", "rho", "p", "h", "R"))
+    c0, rho0 = cs["c0"], cs["rho0"]
     k = get_kernel("gaussian")
-    R = k.support * h
-    x = lattice_block(np.zeros(3), np.full(3, 12 * dx), dx)
-    rng = np.random.default_rng(1)
-    x += rng.uniform(-0.05, 0.05, x.shape) * dx
-    _, _, order = cell_order(x, CellGrid.covering(x, R))
-    x = np.ascontiguousarray(x[order])
-    n = len(x)
-    V = np.full(n, dx**3)
-    v = rng.normal(size=(n, 3))
-    rho = rho0 + rng.normal(size=n)
-    p = c0**2 * (rho - rho0)
-    c = Constants(h, c0, rho0)
-    terms = [Continuity(), AntuonoDensityDiffusion(delta), PressureGradient(), ArtificialViscosity(alpha)]
-    pairs, par = [], []
-    for t in terms:
-        pairs.append(type(t).make_pair(len(par)))
-        par += t.param_values(c)
-    par = np.array(par + [0.0])
+    force_pass, par = seed_pass2(h, c0, rho0, delta, alpha)
     tab = build_table(x, x, R)
     g_s, fb_s = np.zeros((n, 3)), np.zeros(n, dtype=np.int8)
     make_gradient_pass(k.grad_factor)(n, x, rho, V, *tab.arrays(), 1 / h, R * R, g_s, fb_s)
     drho_s, acc_s, npairs = np.zeros(n), np.zeros((n, 3)), np.zeros(n, dtype=np.int64)
-    make_force_pass(k.grad_factor, fuse_pairs(pairs), fuse_bodies([]))(
-        n, x, v, rho, p, V, g_s, *tab.arrays(), 1 / h, R * R, par, drho_s, acc_s, npairs)
+    force_pass(n, x, v, rho, p, V, g_s, *tab.arrays(), 1 / h, R * R, par, drho_s, acc_s, npairs)
 
     start, nbr = csr_neighbours(x, R)
     g_r, fb_r = np.zeros((n, 3)), np.zeros(n, dtype=np.int8)
