@@ -62,10 +62,8 @@ def run_scene(cfg, out, quiet=False, checkpoint_interval=None, resume=None):
         raise SystemExit(2)
     Simulation = time_loop(scene)  # noqa: N806  (serial, open-channel or, under mpiexec, distributed)
     extra = {"scene_file": str(cfg.source), "scene_config": cfg.to_dict()}
-    if cfg.multi_resolution is not None:  # the two lattices' particle counts and spacings
-        from .scenes import two_band_fluid
-
-        extra["multi_resolution"] = two_band_fluid(cfg, abs(cfg.physics.gravity[2]))[1]
+    if "multi_resolution_layout" in scene.description:  # the two lattices' particle counts and spacings
+        extra["multi_resolution"] = scene.description["multi_resolution_layout"]
     if resume is not None:
         extra = resume[1]
     elif cfg.packing is not None:  # particles moved to balance the bodies' wall term (under MPI: every rank alike)

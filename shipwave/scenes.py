@@ -42,8 +42,9 @@ def build_scene(cfg) -> Scene:
     h = num.h_over_dx * num.dx
     g_abs = math.sqrt(sum(g * g for g in phys.gravity))
     eos = LinearEOS(phys.c0, phys.rho0)
+    layout = None
     if cfg.multi_resolution is not None:  # two lattices (no bodies: the scene check refuses them)
-        fluid, _ = two_band_fluid(cfg, g_abs)
+        fluid, layout = two_band_fluid(cfg, g_abs)
     else:
         blocks, first = [], 0
         for b in cfg.fluid:
@@ -76,7 +77,7 @@ def build_scene(cfg) -> Scene:
         cfl=num.cfl,
         skin=num.neighbour_skin * kernel.support * h,
         density_bound=num.density_bound,
-        description=cfg.to_dict(),
+        description={**cfg.to_dict(), **({"multi_resolution_layout": layout} if layout else {})},
     )
     if cfg.open_boundaries is not None:  # open channel: buffers and damping (solver.open_boundaries)
         from .open_channel import open_channel_scene
