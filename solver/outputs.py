@@ -45,7 +45,7 @@ class NullOutputs:
         self.last_snapshot_step = state["last_snapshot_step"]
 
     def finish(self, status, error, wall_time_s):
-        return _record(self.sim, status, error, wall_time_s)
+        return {**_record(self.sim, status, error, wall_time_s), **boundary_records(self.sim)}
 
 
 class RunOutputs(NullOutputs):
@@ -130,9 +130,20 @@ class RunOutputs(NullOutputs):
 
     def finish(self, status, error, wall_time_s):
         self.table.flush()
-        rec = _record(self.sim, status, error, wall_time_s)
+        rec = {**_record(self.sim, status, error, wall_time_s), **boundary_records(self.sim)}
         self.record.update(**rec).write()
         return rec
+
+
+def boundary_records(sim) -> dict:
+    """The boundaries' run.json entries (:meth:`~solver.boundaries.protocol.Boundary.record`), each under
+    its boundary's name; a boundary with none adds no key (collective in a distributed run)."""
+    out = {}
+    for b in sim.boundaries:
+        rec = b.record(sim)
+        if rec:
+            out[b.name] = rec
+    return out
 
 
 def _record(sim, status, error, wall_time_s):

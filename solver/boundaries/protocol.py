@@ -85,7 +85,8 @@ class Boundary:
         return fields
 
     def record(self, sim) -> dict:
-        """Entries for run.json (collective in a distributed run)."""
+        """Entries for run.json, written there under :attr:`name` at the end of the run (collective in a
+        distributed run; an empty dict adds no key)."""
         return {}
 
 

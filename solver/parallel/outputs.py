@@ -8,7 +8,7 @@ parallel HDF5 (the PyPI h5py has none); its cost is one gather of the state
 per snapshot, small next to the steps between snapshots at the sizes this
 machine runs (see docs/performance.md for when per-rank files would be needed).
 """
-from ..outputs import _record
+from ..outputs import _record, boundary_records
 
 
 class RankOutputs:
@@ -58,6 +58,7 @@ class RankOutputs:
         n = max(1, int(tot[0]))
         rec.update(n_particles=int(tot[0]), n_ghost=int(tot[1]), pair_interactions=int(tot[2]),
                    wall_corrections=int(tot[3]), memory_bytes_per_particle=float(tot[4]) / n, parallel=par)
+        rec.update(boundary_records(sim))
         if sim.root and hasattr(self.inner, "record"):
             self.inner.table.flush()
             self.inner.record.update(**rec).write()
