@@ -11,6 +11,7 @@ import numpy as np
 from solver import Scene, concatenate, hydrostatic_block
 from solver.boundaries import MirrorWalls, WallPlane
 from solver.kernels import get_kernel
+from solver.multi_resolution import TwoBandDiagnostics
 from solver.terms import (AntuonoDensityDiffusion, ArtificialViscosity, Continuity, Gravity, LinearEOS,
                           MolteniColagrossiDensityDiffusion, PressureGradient)
 
@@ -43,8 +44,10 @@ def build_scene(cfg) -> Scene:
     g_abs = math.sqrt(sum(g * g for g in phys.gravity))
     eos = LinearEOS(phys.c0, phys.rho0)
     layout = None
+    further = ()  # boundaries of the run beyond the walls and bodies
     if cfg.multi_resolution is not None:  # two lattices (no bodies: the scene check refuses them)
         fluid, layout = two_band_fluid(cfg, g_abs)
+        further = (TwoBandDiagnostics(coarse_mass_threshold(cfg, fluid, layout), layout),)
     else:
         blocks, first = [], 0
         for b in cfg.fluid:
@@ -78,6 +81,7 @@ def build_scene(cfg) -> Scene:
         skin=num.skin,
         density_bound=num.density_bound,
         description={**cfg.to_dict(), **({"multi_resolution_layout": layout} if layout else {})},
+        boundaries=further,
     )
     if cfg.open_boundaries is not None:  # open channel: buffers and damping (solver.open_boundaries)
         from .open_channel import open_channel_scene
@@ -122,3 +126,21 @@ def two_band_fluid(cfg, g_abs, first_id=0):
     record = {"particles_per_band": {"fine": n_f, "coarse": n_c}, "interface_z": z_i,
               "band_depth": n_fine * dx, "fine_spacing": dx, "coarse_spacing": spacings, "ratio": mr.ratio}
     return concatenate(blocks), record
+
+
+def coarse_mass_threshold(cfg, fluid, layout) -> float:
+    """m* [kg] of :class:`solver.multi_resolution.TwoBandDiagnostics`: a particle heavier is coarse.  The
+    geometric mean of the heaviest fine particle (above the interface) and the lightest coarse one of the
+    initial layout; SceneError where the masses do not separate (a ratio so close to 1 that a coarse
+    cell is no larger than a fine one)."""
+    from .config import SceneError
+
+    fine = fluid.x[:, 2] > layout["interface_z"]
+    m_fine, m_coarse = float(fluid.m[fine].max()), float(fluid.m[~fine].min())
+    if m_coarse <= m_fine:
+        raise SceneError(str(cfg.source), f"ratio {cfg.multi_resolution.ratio:g} gives coarse particles no heavier "
+                         f"than the fine ones ({m_coarse:.4g} kg against {m_fine:.4g} kg: the coarse spacings "
+                         f"{layout['coarse_spacing']} m, the fine {layout['fine_spacing']:g} m), so the two bands "
+                         "cannot be told apart", "give a larger ratio (the seed: 1.5), or remove multi_resolution:",
+                         key="multi_resolution.ratio")
+    return float(np.sqrt(m_fine * m_coarse))
