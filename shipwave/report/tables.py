@@ -44,12 +44,17 @@ class RunEntry:
         return json.loads(p.read_text())
 
     def wall_s(self):
-        """Wall time [s] from the benchmark TSV (column ``s``), else from run.json."""
+        """Wall time [s] from the benchmark TSV (column ``s``), else from run.json.  A run continued from
+        a checkpoint (``restarts`` in run.json: a job past its wall-time limit, retried) takes run.json's
+        ``wall_time_s``, which adds up every attempt; the TSV holds only the last one."""
+        rec = self.record()
+        if rec.get("restarts"):
+            return float(rec["wall_time_s"]), "run.json (all attempts)"
         if self.benchmark and Path(self.benchmark).is_file():
             rows = list(csv.DictReader(io.StringIO(Path(self.benchmark).read_text()), delimiter="\t"))
             if rows:
                 return float(rows[-1]["s"]), "benchmark"
-        return float(self.record().get("wall_time_s")), "run.json"
+        return float(rec.get("wall_time_s")), "run.json"
 
 
 @dataclass

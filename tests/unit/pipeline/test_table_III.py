@@ -29,3 +29,16 @@ def test_table_III_beside_the_seed(tmp_path):
     assert t6["D/dx (ours)"] is None and t6["status"] == "not run: needs the multi-resolution layer"
     t5 = dict(zip(header, next(r for r in rows if r[0] == "Test5")))
     assert t5["status"] == "not run"
+
+
+def test_wall_time_of_a_resumed_run_adds_up_every_attempt(tmp_path):
+    """A job retried from a checkpoint: the benchmark TSV holds only the last attempt, run.json all of them."""
+    run, bench = tmp_path / "run", tmp_path / "run.tsv"
+    run.mkdir()
+    bench.write_text("s\th:m:s\n1200.5\t0:20:00\n")
+    record = {"status": "completed", "wall_time_s": 5400.0}
+    (run / "run.json").write_text(json.dumps(record))
+    assert RunEntry("test5", "8", run, bench, 1).wall_s() == (1200.5, "benchmark")
+    record["restarts"] = [{"checkpoint": "checkpoint_00000155.h5", "time": 0.81, "step": 155}]
+    (run / "run.json").write_text(json.dumps(record))
+    assert RunEntry("test5", "8", run, bench, 1).wall_s() == (5400.0, "run.json (all attempts)")
