@@ -63,6 +63,7 @@ def run_scene(cfg, out, quiet=False, checkpoint_interval=None, resume=None):
     Simulation = time_loop(scene)  # noqa: N806  (serial, open-channel or, under mpiexec, distributed)
     extra = {"scene_file": str(cfg.source), "scene_config": cfg.to_dict()}
     if "multi_resolution_layout" in scene.description:  # the two lattices' particle counts and spacings
+        # (at the end the bands' boundary writes this entry again with the pair evaluations per band added)
         extra["multi_resolution"] = scene.description["multi_resolution_layout"]
     if resume is not None:
         extra = resume[1]
