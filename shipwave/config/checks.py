@@ -11,7 +11,8 @@ import math
 import warnings
 
 from .derived import (ELEMENT_SIZE_DEFAULT, ELEMENT_SIZE_LIMIT, default_element_size,  # noqa: F401 (re-exported)
-                      derive_c0, element_size_limit, reference_speed, smoothing_length)
+                      derive_c0, element_size_limit, reference_speed, smoothing_length, support_radius,
+                      wigley_freeboard)
 from .errors import Problem, SceneWarning, show
 from .model import AXES
 
@@ -25,6 +26,7 @@ def semantic_problems(d: dict, scale: float) -> list[Problem]:
     probs += _wall_problems(d)
     probs += _fluid_problems(d, scale)
     probs += _body_problems(d)
+    probs += _thin_body_problems(d)
     probs += _relaxation_problems(d)
     probs += _packing_problems(d)
     probs += _multi_resolution_problems(d)
@@ -208,6 +210,97 @@ def _body_problems(d: dict) -> list[Problem]:
                 out.append(Problem(("bodies", j, "box", "max"), "must be > box.min on every axis",
                                    "make every component of max larger than the matching min"))
     return out
+
+
+#: The smallest ``numerics.body_fill_gap`` [dx] accepted next to a body thinner than the kernel support
+#: (without packing): measured on plates 2.5-2.8 dx thick in still water (validation/stability/
+#: thin_and_inside_metrics.json), particles started 0.1 dx from the faces entered the plate (20 of 744),
+#: those started 0.2 or 0.25 dx away did not, nor did any at the default dx/2.
+THIN_BODY_MIN_FILL_GAP = 0.2
+
+
+def _thin_body_problems(d: dict) -> list[Problem]:
+    """``numerics.body_fill_gap`` below :data:`THIN_BODY_MIN_FILL_GAP` next to a body thinner than the
+    kernel support, without ``packing:``.
+
+    The fill then keeps particles on the body's faces (gap 0 and a face on a lattice plane) or a small
+    fraction of dx from them, and the kernel of a particle on one side reaches the fluid on the other
+    side through the body: particles enter it (docs/validation.md, thin bodies).  With ``packing:`` it
+    is accepted: packing moves the particles before t = 0, and no particle crossed or entered the packed
+    gap-0 plates during the run (the packed Wigley hull at --scale 4, 2.4 dx wide, has none inside).
+    Thickness: the body's extent along each axis, counting its mirror image where it touches a mirror
+    wall (a half hull on the symmetry plane is its full beam thick), and only across an axis with fluid
+    (or the image of fluid) within one support beyond both faces.  That is the box's exact thickness
+    and a Wigley hull's beam, depth and length: only a body thinner than the support everywhere is
+    found (every hull is thin at its bow).  A hull file's geometry is not read here (it may not exist
+    yet when the scene is loaded).
+    """
+    nu = d["numerics"]
+    if nu["body_fill_gap"] >= THIN_BODY_MIN_FILL_GAP or d["packing"] is not None or not d["bodies"]:
+        return []
+    support = support_radius(nu["kernel"], smoothing_length(nu["h_over_dx"], nu["dx"]))
+    tol = _tol(d)
+    walls = [(AXES.index(w["axis"]), w["side"], d["domain"][w["side"]][AXES.index(w["axis"])]) for w in d["walls"]]
+    fluid = [(b["box"]["min"], b["box"]["max"]) for b in d["fluid"]]
+    fluid += [_mirrored(lo, hi, a, pos) for lo, hi in fluid for a, _, pos in walls]
+    out = []
+    for j, b in enumerate(d["bodies"]):
+        extent = _body_extent(b)
+        if extent is None:
+            continue
+        for a, ax in enumerate(AXES):
+            lo, hi = extent[0][a], extent[1][a]
+            for wa, side, pos in walls:  # the body's image in a mirror wall it touches is part of it
+                if wa == a and (lo <= pos + tol if side == "min" else hi >= pos - tol):
+                    lo, hi = min(lo, 2 * pos - hi), max(hi, 2 * pos - lo)
+            if hi - lo >= support * (1 - 1e-9):
+                continue
+            if not (_wet(fluid, extent, a, lo - support, lo, tol) and _wet(fluid, extent, a, hi, hi + support, tol)):
+                continue
+            out.append(Problem(
+                ("numerics", "body_fill_gap"),
+                f"is {nu['body_fill_gap']:g} dx, and body {b['name']!r} (bodies[{j}]) is {hi - lo:.4g} m thick "
+                f"across {ax} with fluid on both sides, thinner than the kernel support {support:.4g} m: the "
+                f"fill leaves particles closer than {THIN_BODY_MIN_FILL_GAP:g} dx to its faces (on them where a "
+                "face lies on a lattice plane) and the kernel reaches through the body, so particles enter it "
+                "(docs/validation.md, thin bodies)",
+                f"use body_fill_gap >= {THIN_BODY_MIN_FILL_GAP:g} (the default 0.5 keeps the fill dx/2 from "
+                f"every body), or make the body at least {support:.4g} m thick across {ax}; with packing: "
+                "(which moves the particles before t = 0, as in the ship cases) the gap is accepted"))
+            break
+    return out
+
+
+def _body_extent(b: dict):
+    """(min, max) corners [m] of a box or Wigley body's bounding box; None for a hull file (not read
+    here) or a body the other checks refuse."""
+    kinds = [k for k in ("box", "wigley", "file") if k in b]
+    if kinds == ["box"]:
+        lo, hi = b["box"]["min"], b["box"]["max"]
+        return (lo, hi) if all(h > l for l, h in zip(lo, hi)) else None
+    if kinds == ["wigley"]:
+        w = b["wigley"]
+        x, y, z = w["position"]
+        top = w["freeboard"] if w["freeboard"] is not None else wigley_freeboard(w["draft"])
+        return ([x - w["length"] / 2, y - w["beam"] / 2, z - w["draft"]],
+                [x + w["length"] / 2, y + w["beam"] / 2, z + top])
+    return None
+
+
+def _mirrored(lo, hi, a: int, pos: float):
+    """The box (lo, hi) mirrored in the plane x[a] = pos."""
+    mlo, mhi = list(lo), list(hi)
+    mlo[a], mhi[a] = 2 * pos - hi[a], 2 * pos - lo[a]
+    return mlo, mhi
+
+
+def _wet(fluid, extent, a: int, s0: float, s1: float, tol: float) -> bool:
+    """Whether a fluid box overlaps the slab s0 < x[a] < s1 over the body's footprint on the other axes."""
+    def across(lo, hi, i, u0, u1):
+        return min(hi[i], u1) - max(lo[i], u0) > tol
+
+    return any(across(lo, hi, a, s0, s1) and all(across(lo, hi, i, extent[0][i], extent[1][i])
+                                                 for i in range(3) if i != a) for lo, hi in fluid)
 
 
 def _overlap(a: dict, b: dict, tol: float):
