@@ -21,7 +21,6 @@ scheme's dissipation), the centre pressure against the analytic initial value, t
 from the centre, and the particle distribution (voids enclosed in the fluid, closest pair).  Rows:
 delta = 0.1 at L/dx = 20 and 30, the Wendland C2 kernel and delta = 0 at L/dx = 20.
 """
-import argparse
 import math
 import sys
 import time
@@ -30,7 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from envelope import ROOT, Metrics, parse_args  # noqa: E402  (validation/ is not a package)
+
 SCENE = ROOT / "config" / "cases" / "rotating_square.yaml"
 L = 1.0
 OMEGA = 1.0
@@ -287,41 +288,17 @@ def summarise(rec, rows, scene, n):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--out", default="results/validation/stability/rotating_square")
-    ap.add_argument("--json", default=None, help="also write the metrics here (the committed copy)")
-    ap.add_argument("--only", nargs="*", default=None, help="run only these rows (names of CASES)")
-    args = ap.parse_args(argv)
-    from solver.io import write_json_atomic as write_metrics
-    from solver.io.run_record import cpu_model
-
-    import numba
-
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    paths = [out / "metrics.json"] + ([Path(args.json)] if args.json else [])
-    import json
-
-    metrics = {"scene": "config/cases/rotating_square.yaml",
-               "command": "python validation/stability/rotating_square.py --out " + args.out
-               + (f" --json {args.json}" if args.json else ""),
-               "cpu": cpu_model(), "threads": numba.get_num_threads(), "L": L, "omega": OMEGA, "rows": {}}
-    if args.json and Path(args.json).exists():  # keep rows of an earlier run not rerun now (--only)
-        metrics["rows"] = json.loads(Path(args.json).read_text()).get("rows", {})
-    for name, case in CASES.items():
-        if args.only and name not in args.only:
-            continue
+    args = parse_args(__doc__, "results/validation/stability/rotating_square", argv)
+    metrics = Metrics(args, __file__, "config/cases/rotating_square.yaml", CASES, L=L, omega=OMEGA)
+    for name, case in metrics.selected(CASES):
         rec, rows, scene, sim = run(case["n"], case["over"])
         # the first layer's (x, y, p) every pi/4 of t omega: the shape of the patch
-        np.savez_compressed(out / f"layers_{list(CASES).index(name)}.npz", **sim.kept_states)
+        np.savez_compressed(metrics.out / f"layers_{list(CASES).index(name)}.npz", **sim.kept_states)
         m = summarise(rec, rows, scene, case["n"])
-        metrics["rows"][name] = m
-        print(f"{name}: {m['status']} t omega = {m['t_omega_reached']:.2f}, {m['steps']} steps, "
-              f"{m['wall_time_s']:.0f} s; p_c(0)/analytic {m['p_centre_t0_Pa'] / m['p_centre_analytic_Pa']:.4f}, "
-              f"Lz {m['Lz_end_over_Lz0']:.6f}, KE {m['kinetic_energy_end_over_0']:.4f}, "
-              f"voids {m.get('void_area_max_over_L2')}", flush=True)
-        for p in paths:
-            write_metrics(p, metrics)
+        metrics.add(name, m, f"{name}: {m['status']} t omega = {m['t_omega_reached']:.2f}, {m['steps']} steps, "
+                    f"{m['wall_time_s']:.0f} s; p_c(0)/analytic {m['p_centre_t0_Pa'] / m['p_centre_analytic_Pa']:.4f}, "
+                    f"Lz {m['Lz_end_over_Lz0']:.6f}, KE {m['kinetic_energy_end_over_0']:.4f}, "
+                    f"voids {m.get('void_area_max_over_L2')}")
     return 0
 
 
