@@ -108,7 +108,12 @@ def count_bands(x, V, coarse, kernel, h, walls=None):
     coarse = np.asarray(coarse, dtype=bool)
     near = 0
     if coarse.any():
-        near = int(SurfaceIndicator(x, V, kernel, h, walls).within(NEAR_SURFACE_H * h, coarse).sum())
+        d = NEAR_SURFACE_H * h
+        # lambda_i is needed of the coarse particles and of those within d of one, all of them at most d
+        # above the highest coarse particle: the fine band above that is skipped (half the work or more
+        # while the band holds)
+        where = x[:, 2] <= x[coarse, 2].max() + d
+        near = int(SurfaceIndicator(x, V, kernel, h, walls, where=where).within(d, coarse).sum())
     return int((~coarse).sum()), int(coarse.sum()), near
 
 

@@ -35,8 +35,9 @@ LAMBDA_SURFACE = 0.75
 
 @lru_cache(maxsize=None)
 def make_surface_loops(kernel):
-    """The two loops for a kernel: ``eigenvalues(n, x, V, table..., inv_h, r2max, lam)`` and
-    ``near(n, x, surface, candidate, table..., r2max, out)``."""
+    """The two loops for a kernel over the particles ``rows`` (row k of the table is particle
+    ``rows[k]``): ``eigenvalues(rows, x, V, table..., inv_h, r2max, lam)`` and
+    ``near(rows, x, surface, candidate, table..., r2max, out)``."""
     grad_factor = kernel.grad_factor
 
     @njit(inline="always")
@@ -49,9 +50,10 @@ def make_surface_loops(kernel):
     sum_b = make_neighbour_sum(visit_b)
 
     @njit(**JIT_PASS)
-    def eigenvalues(n, x, V, nbr, nbr_start, nbr_base, nbr_part, inv_h, r2max, lam):
-        for i in prange(n):
-            b, _ = sum_b(i, x[i, 0], x[i, 1], x[i, 2], x, nbr, nbr_start, nbr_base, nbr_part, r2max,
+    def eigenvalues(rows, x, V, nbr, nbr_start, nbr_base, nbr_part, inv_h, r2max, lam):
+        for k in prange(rows.shape[0]):
+            i = rows[k]
+            b, _ = sum_b(k, x[i, 0], x[i, 1], x[i, 2], x, nbr, nbr_start, nbr_base, nbr_part, r2max,
                          (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), (V, inv_h))
             lam[i] = sym3_min_eigenvalue(b[0], b[1], b[2], b[3], b[4], b[5])
 
@@ -63,17 +65,19 @@ def make_surface_loops(kernel):
     count_surface = make_neighbour_sum(visit_surface)
 
     @njit(**JIT_PASS)
-    def near(n, x, surface, candidate, nbr, nbr_start, nbr_base, nbr_part, r2max, out):
-        for i in prange(n):
+    def near(rows, x, surface, candidate, nbr, nbr_start, nbr_base, nbr_part, r2max, out):
+        # the sources are unsigned (solver.neighbours.verlet.source_index): compare with an unsigned n
+        n = np.uint64(surface.shape[0])
+        for k in prange(rows.shape[0]):
+            i = rows[k]
             if not candidate[i]:
                 out[i] = False
             elif surface[i]:
                 out[i] = True
             else:
-                # the sources are unsigned (solver.neighbours.verlet.source_index): compare with an unsigned n
-                k, _ = count_surface(i, x[i, 0], x[i, 1], x[i, 2], x, nbr, nbr_start, nbr_base, nbr_part, r2max,
-                                     0, (surface, np.uint64(n)))
-                out[i] = k > 0
+                c, _ = count_surface(k, x[i, 0], x[i, 1], x[i, 2], x, nbr, nbr_start, nbr_base, nbr_part, r2max,
+                                     0, (surface, n))
+                out[i] = c > 0
 
     return eigenvalues, near
 
@@ -95,16 +99,18 @@ def _loops(kernel):
 
 
 class SurfaceIndicator:
-    """λ_i of every particle of a state, and the test "within d of the free surface" on it.
+    """λ_i of the particles of a state, and the test "within d of the free surface" on them.
 
     Parameters
     ----------
     x : (n, 3) positions [m]; V : (n,) volumes m/ρ [m³].
     kernel, h : the scene's kernel and smoothing length [m].
     walls : the scene's :class:`~solver.boundaries.MirrorWalls` (their planes give the images), or None.
+    where : boolean mask of the particles whose λ_i is wanted (default all; the others get NaN and
+        are no surface particles): every particle the later :meth:`within` tests or looks at.
     """
 
-    def __init__(self, x, V, kernel, h, walls=None):
+    def __init__(self, x, V, kernel, h, walls=None, where=None):
         from ..boundaries import MirrorWalls
 
         self.n = n = x.shape[0]
@@ -122,12 +128,14 @@ class SurfaceIndicator:
                 xi[hi, a] = 2.0 * images.hi[a] - xi[hi, a]
             xs, Vs = np.concatenate((xs, xi)), np.concatenate((Vs, Vs[images.parent]))
         self.x = xs
+        self.rows = np.arange(n) if where is None else np.nonzero(where)[0]
         spacing = float(np.cbrt(Vs.min())) if n else self.h
-        self.table = build_table(self.x[:n], self.x, radius, width_hint=lattice_row_estimate(radius, spacing))
-        self.eigenvalue = np.empty(n)
-        if n:
-            self._eigenvalues(n, self.x, Vs, *self.table.arrays(), 1.0 / self.h, radius * radius, self.eigenvalue)
-        self.surface = self.eigenvalue < LAMBDA_SURFACE
+        self.table = build_table(self.x[self.rows], self.x, radius, width_hint=lattice_row_estimate(radius, spacing))
+        self.eigenvalue = np.full(n, np.nan)
+        if self.rows.size:
+            self._eigenvalues(self.rows, self.x, Vs, *self.table.arrays(), 1.0 / self.h, radius * radius,
+                              self.eigenvalue)
+        self.surface = self.eigenvalue < LAMBDA_SURFACE  # NaN (not computed): False
 
     def within(self, distance: float, candidate=None) -> np.ndarray:
         """Which particles (of ``candidate``, a boolean mask; default all) are surface particles or have
@@ -136,8 +144,8 @@ class SurfaceIndicator:
             raise ValueError(f"distance {distance:g} m beyond the table's radius {self.table.radius:g} m")
         cand = np.ones(self.n, dtype=np.bool_) if candidate is None else np.asarray(candidate, dtype=np.bool_)
         out = np.zeros(self.n, dtype=np.bool_)
-        if self.n:
-            self._near(self.n, self.x, self.surface, cand, *self.table.arrays(), distance * distance, out)
+        if self.rows.size:
+            self._near(self.rows, self.x, self.surface, cand, *self.table.arrays(), distance * distance, out)
         return out
 
 

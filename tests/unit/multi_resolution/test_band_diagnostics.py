@@ -86,6 +86,20 @@ def test_a_coarse_particle_near_the_surface_is_counted_within_2h(depth_h, expect
     assert near == expected
 
 
+def test_a_free_side_face_brings_the_coarse_particles_along_it_near_the_surface():
+    """A column (the fluid fills half the tank in x): its face at x = 0.1 m is a free surface down to the
+    floor, so the coarse particles along it count; skipping the fine band above the coarse particles
+    (count_bands) gives the count of the indicator on every particle."""
+    scene = build_scene(_tank(fluid=[{"box": {"min": [0.0, 0.0, 0.0], "max": [0.1, 0.2, 0.2]}}]))
+    f = scene.fluid
+    coarse = scene.boundaries[0].coarse(f.m)
+    near = count_bands(f.x, f.m / f.rho, coarse, scene.kernel, scene.h, scene.walls)[2]
+    full = _indicator(f, scene).within(2.0 * scene.h, coarse)
+    assert near == int(full.sum()) > 0
+    assert f.x[full, 0].min() > 0.1 - 2.0 * scene.h  # the face's particles, none elsewhere
+    print(f"coarse particles within 2h of the free face: {near} of {int(coarse.sum())}")  # pytest -rP
+
+
 def test_without_the_walls_images_the_side_walls_look_like_a_surface():
     """Negative control: the images are what keeps the coarse particles along the walls interior."""
     scene = build_scene(_tank())
