@@ -212,37 +212,40 @@ def _body_problems(d: dict) -> list[Problem]:
     return out
 
 
-#: The smallest ``numerics.body_fill_gap`` [dx] accepted next to a body thinner than the kernel support
-#: (without packing): measured on plates 2.5-2.8 dx thick in still water (validation/stability/
-#: thin_and_inside_metrics.json), particles started 0.1 dx from the faces entered the plate (20 of 744),
-#: those started 0.2 or 0.25 dx away did not, nor did any at the default dx/2.
-THIN_BODY_MIN_FILL_GAP = 0.2
+#: The closest a fill particle may start [dx] to a face of a body thinner than the kernel support (without
+#: packing), measured on plates 1-2.8 dx thick in still water (validation/stability/
+#: thin_and_inside_metrics.json): particles started 0, 0.1 and 0.2 dx from the faces entered the plate,
+#: none of those started 0.25 dx away (three plates) or at the default dx/2.
+THIN_BODY_MIN_DISTANCE = 0.25
 
 
 def _thin_body_problems(d: dict) -> list[Problem]:
-    """``numerics.body_fill_gap`` below :data:`THIN_BODY_MIN_FILL_GAP` next to a body thinner than the
-    kernel support, without ``packing:``.
+    """A fill that keeps particles closer than :data:`THIN_BODY_MIN_DISTANCE` to a face of a body thinner
+    than the kernel support, without ``packing:``.
 
-    The fill then keeps particles on the body's faces (gap 0 and a face on a lattice plane) or a small
-    fraction of dx from them, and the kernel of a particle on one side reaches the fluid on the other
-    side through the body: particles enter it (docs/validation.md, thin bodies).  With ``packing:`` it
-    is accepted: packing moves the particles before t = 0, and no particle crossed or entered the packed
-    gap-0 plates during the run (the packed Wigley hull at --scale 4, 2.4 dx wide, has none inside).
-    Thickness: the body's extent along each axis, counting its mirror image where it touches a mirror
-    wall (a half hull on the symmetry plane is its full beam thick), and only across an axis with fluid
-    (or the image of fluid) within one support beyond both faces.  That is the box's exact thickness
-    and a Wigley hull's beam, depth and length: only a body thinner than the support everywhere is
-    found (every hull is thin at its bow).  A hull file's geometry is not read here (it may not exist
-    yet when the scene is loaded).
+    The kernel of a particle on one side then reaches the fluid on the other side through the body, and
+    particles near a face (on it, with ``numerics.body_fill_gap: 0`` and a face on a lattice plane) enter
+    it (docs/validation.md, thin bodies).  Thickness: the body's extent along each axis, counting its
+    mirror image where it touches a mirror wall (a half hull on the symmetry plane is its full beam
+    thick), and only across an axis with fluid (or the image of fluid) within one support beyond both
+    faces: a box's exact thickness, a Wigley hull's beam, depth and length (only a body thinner than the
+    support everywhere is found; every hull is thin at its bow).  The closest particle: for a box, the
+    nearest lattice plane (a block's planes lie at its min + (i + 1/2) dx) that the fill keeps in front
+    of the face (at least the gap from it); for a curved hull, the gap itself.  With ``packing:`` it is
+    accepted: packing moves the particles before t = 0, and no particle crossed or entered the packed
+    gap-0 plates during the run (the packed Wigley hull at --scale 4, 2.4 dx wide, has none inside).  A
+    hull file's geometry is not read here (it may not exist yet when the scene is loaded).
     """
     nu = d["numerics"]
-    if nu["body_fill_gap"] >= THIN_BODY_MIN_FILL_GAP or d["packing"] is not None or not d["bodies"]:
+    gap = nu["body_fill_gap"]
+    if gap >= THIN_BODY_MIN_DISTANCE or d["packing"] is not None or not d["bodies"]:
         return []
-    support = support_radius(nu["kernel"], smoothing_length(nu["h_over_dx"], nu["dx"]))
+    dx = nu["dx"]
+    support = support_radius(nu["kernel"], smoothing_length(nu["h_over_dx"], dx))
     tol = _tol(d)
     walls = [(AXES.index(w["axis"]), w["side"], d["domain"][w["side"]][AXES.index(w["axis"])]) for w in d["walls"]]
-    fluid = [(b["box"]["min"], b["box"]["max"]) for b in d["fluid"]]
-    fluid += [_mirrored(lo, hi, a, pos) for lo, hi in fluid for a, _, pos in walls]
+    blocks = [(b["box"]["min"], b["box"]["max"]) for b in d["fluid"]]
+    fluid = blocks + [_mirrored(lo, hi, a, pos) for lo, hi in blocks for a, _, pos in walls]
     out = []
     for j, b in enumerate(d["bodies"]):
         extent = _body_extent(b)
@@ -250,25 +253,64 @@ def _thin_body_problems(d: dict) -> list[Problem]:
             continue
         for a, ax in enumerate(AXES):
             lo, hi = extent[0][a], extent[1][a]
+            touching = set()
             for wa, side, pos in walls:  # the body's image in a mirror wall it touches is part of it
                 if wa == a and (lo <= pos + tol if side == "min" else hi >= pos - tol):
+                    touching.add(side)
                     lo, hi = min(lo, 2 * pos - hi), max(hi, 2 * pos - lo)
             if hi - lo >= support * (1 - 1e-9):
                 continue
             if not (_wet(fluid, extent, a, lo - support, lo, tol) and _wet(fluid, extent, a, hi, hi + support, tol)):
                 continue
+            if "box" in b:  # the real faces with fluid in front of them (not one on a mirror wall)
+                near = [(_closest_kept(blocks, extent, a, extent[k][a], side, gap, dx, support, tol), extent[k][a])
+                        for k, side in ((0, "min"), (1, "max")) if side not in touching]
+                near = [(dist, face) for dist, face in near if dist is not None]
+                if not near:
+                    continue
+                dist, face = min(near)
+                where = (f"on its face {ax} = {show(face)} m" if dist < 1e-6 else
+                         f"{dist:.2g} dx from its face {ax} = {show(face)} m")
+            else:
+                dist, where = gap, f"as close as {gap:g} dx to its curved surface"
+            if dist >= THIN_BODY_MIN_DISTANCE * (1 - 1e-6):
+                continue
             out.append(Problem(
                 ("numerics", "body_fill_gap"),
-                f"is {nu['body_fill_gap']:g} dx, and body {b['name']!r} (bodies[{j}]) is {hi - lo:.4g} m thick "
-                f"across {ax} with fluid on both sides, thinner than the kernel support {support:.4g} m: the "
-                f"fill leaves particles closer than {THIN_BODY_MIN_FILL_GAP:g} dx to its faces (on them where a "
-                "face lies on a lattice plane) and the kernel reaches through the body, so particles enter it "
-                "(docs/validation.md, thin bodies)",
-                f"use body_fill_gap >= {THIN_BODY_MIN_FILL_GAP:g} (the default 0.5 keeps the fill dx/2 from "
+                f"is {gap:g} dx, and body {b['name']!r} (bodies[{j}]) is {hi - lo:.4g} m thick across {ax} with "
+                f"fluid on both sides, thinner than the kernel support {support:.4g} m: the fill keeps "
+                f"particles {where}, and the kernel reaches through the body, so particles that start closer "
+                f"than {THIN_BODY_MIN_DISTANCE:g} dx to it enter it (docs/validation.md, thin bodies)",
+                f"use body_fill_gap >= {THIN_BODY_MIN_DISTANCE:g} (the default 0.5 keeps the fill dx/2 from "
                 f"every body), or make the body at least {support:.4g} m thick across {ax}; with packing: "
                 "(which moves the particles before t = 0, as in the ship cases) the gap is accepted"))
             break
     return out
+
+
+def _closest_kept(blocks, extent, a: int, face: float, side: str, gap: float, dx: float, support: float, tol: float):
+    """Distance [dx] from a box face (its ``side``, min or max, along axis ``a``) to the nearest lattice
+    plane of a fluid block in front of it that the fill keeps (at least ``gap`` dx from the face, a face
+    plane itself when the gap is 0; :func:`shipwave.bodies.remove_inside`'s relative 1e-6); None when
+    no block lies within one support in front of the face."""
+    best = None
+    for lo, hi in blocks:
+        if not all(min(hi[i], extent[1][i]) - max(lo[i], extent[0][i]) > tol for i in range(3) if i != a):
+            continue
+        n = int(math.floor((hi[a] - lo[a]) / dx + 1e-9))  # the block's planes lo + (i + 1/2) dx, i < n
+        if n < 1:
+            continue
+        t = (face - lo[a]) / dx - 0.5  # the face in plane numbers
+        g = gap * (1 - 1e-6)
+        if side == "min":  # planes below the face: i <= t - g
+            i = min(math.floor(t - g + 1e-9), n - 1)
+            dist = t - i if i >= 0 else None
+        else:  # planes above the face: i >= t + g
+            i = max(math.ceil(t + g - 1e-9), 0)
+            dist = i - t if i <= n - 1 else None
+        if dist is not None and dist * dx <= support and (best is None or dist < best):
+            best = dist
+    return best
 
 
 def _body_extent(b: dict):

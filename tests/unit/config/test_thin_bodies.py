@@ -1,9 +1,10 @@
 """numerics.body_fill_gap next to a body thinner than the kernel support (shipwave/config/checks.py).
 
-The scene check refuses a fill gap below 0.2 dx next to a body thinner than the kernel support with fluid
-on both sides, unless ``packing:`` moves the particles before t = 0: particles started 0.1 dx from the
-faces of a 2.8 dx plate entered it, those 0.2 dx away did not (validation/stability/
-thin_and_inside_metrics.json).  Thick hulls filled with gap 0 (the ship cases) load as before.
+The scene check refuses a fill that keeps particles closer than 0.25 dx to a face of a body thinner than
+the kernel support with fluid on both sides, unless ``packing:`` moves the particles before t = 0:
+particles started 0, 0.1 and 0.2 dx from the faces of thin plates entered them, those 0.25 dx away did not
+(validation/stability/thin_and_inside_metrics.json).  For a box the closest particle is the nearest
+lattice plane the gap keeps; for a curved hull, the gap.  Thick hulls filled with gap 0 (the ship cases) load as before.
 """
 import warnings
 from pathlib import Path
@@ -48,21 +49,30 @@ def test_a_gap_0_next_to_a_plate_dx_thick_is_refused_with_file_key_and_fix(tmp_p
     assert err.key == "numerics.body_fill_gap" and err.line is not None
     assert str(path) in msg and "'numerics.body_fill_gap'" in msg
     assert "body 'plate' (bodies[0]) is 0.02 m thick across x" in msg and f"kernel support {SUPPORT:.4g} m" in msg
-    assert "particles enter it" in msg
-    assert "closer than 0.2 dx to its faces" in msg
-    assert "Fix: use body_fill_gap >= 0.2" in msg and "at least 0.0798 m thick across x" in msg
+    assert "so particles that start closer than 0.25 dx to it enter it" in msg
+    assert "the fill keeps particles on its face x = 0.19 m" in msg and "closer than 0.25 dx" in msg
+    assert "Fix: use body_fill_gap >= 0.25" in msg and "at least 0.0798 m thick across x" in msg
     assert "\n" not in msg and "Traceback" not in msg and err.more == 0
 
 
-@pytest.mark.parametrize("gap", [0.0, 0.1, 0.19])
-def test_every_gap_below_0_2_dx_is_refused(tmp_path, gap):
-    plate = _box([0.172, 0.0, 0.05], [0.228, 0.08, 0.3])  # 2.8 dx, faces 0.1 dx from lattice planes
-    _, err = _refusal(tmp_path, _tank(plate, gap))
-    assert f"is {gap:g} dx" in str(err) and "0.056 m thick across x" in str(err)
+@pytest.mark.parametrize("lo, hi, gap, closest", [
+    (0.172, 0.228, 0.0, "0.1 dx from its face x = 0.172 m"),   # 2.8 dx, faces 0.1 dx from lattice planes
+    (0.172, 0.228, 0.1, "0.1 dx from its face x = 0.172 m"),   # the gap keeps the plane 0.1 dx away
+    (0.174, 0.226, 0.2, "0.2 dx from its face x = 0.174 m"),   # 2.6 dx, faces 0.2 dx from the planes
+    (0.174, 0.206, 0.0, "0.2 dx from its face x = 0.174 m"),   # 1.6 dx
+])
+def test_a_fill_closer_than_0_25_dx_to_a_thin_plate_is_refused(tmp_path, lo, hi, gap, closest):
+    _, err = _refusal(tmp_path, _tank(_box([lo, 0.0, 0.05], [hi, 0.08, 0.3]), gap))
+    assert f"is {gap:g} dx" in str(err) and f"the fill keeps particles {closest}" in str(err)
 
 
 @pytest.mark.parametrize("what, d", [
-    ("gap 0.2 (measured: no particle enters from 0.2 dx)", _tank(VERTICAL_DX, 0.2)),
+    ("gap 0.25", _tank(VERTICAL_DX, 0.25)),
+    ("gap 0.2, particles 0.25 dx from the faces", _tank(_box([0.175, 0.0, 0.05], [0.225, 0.08, 0.3]), 0.2)),
+    ("gap 0.19 next to a 2.8 dx plate: the plane 0.1 dx away goes, the next is 1.1 dx away",
+     _tank(_box([0.172, 0.0, 0.05], [0.228, 0.08, 0.3]), 0.19)),
+    ("gap 0, plate 2 dx thick, faces on lattice mid-planes (0.5 dx: the default fill)",
+     _tank(_box([0.18, 0.0, 0.05], [0.22, 0.08, 0.3]))),
     ("the default gap dx/2", _tank(VERTICAL_DX, 0.5)),
     ("gap 0 with packing", _tank(VERTICAL_DX, 0.0, packing={"iterations": 60})),
     ("gap 0, plate 4 dx thick (>= the support)", _tank(_box([0.16, 0.0, 0.05], [0.24, 0.08, 0.3]))),
@@ -84,10 +94,10 @@ def test_a_submerged_horizontal_plate_is_thin_across_z(tmp_path):
 
 
 def test_a_body_touching_a_mirror_wall_counts_its_image(tmp_path):
-    """A plate 1.5 dx thick on the bed is 3 dx with its image (the bed's ghosts lie under it): thin; a
-    plate 2.5 dx thick there is 5 dx: not."""
+    """A plate 1.5 dx thick on the bed (its top face on a lattice plane) is 3 dx with its image (the bed's
+    ghosts lie under it): thin; a plate 2.5 dx thick there is 5 dx: not."""
     _, err = _refusal(tmp_path, _tank(_box([0.05, 0.0, 0.0], [0.35, 0.08, 0.03])))
-    assert "0.06 m thick across z" in str(err)
+    assert "0.06 m thick across z" in str(err) and "on its face z = 0.03 m" in str(err)
     load_scene(write_scene(tmp_path, _tank(_box([0.05, 0.0, 0.0], [0.35, 0.08, 0.05]))))
 
 
@@ -145,6 +155,6 @@ def test_the_existing_gap_test_cube_is_accepted(tmp_path):
     d["bodies"] = [{"name": "cube", "box": {"min": [0.0475] * 3, "max": [0.0825] * 3}}]
     d["numerics"]["body_fill_gap"] = 0.2
     load_scene(write_scene(tmp_path, d))
-    d["numerics"]["body_fill_gap"] = 0.1
+    d["bodies"][0]["box"] = {"min": [0.047] * 3, "max": [0.082] * 3}  # faces 0.2 dx from the planes
     with pytest.raises(SceneError, match="0.035 m thick across x"):
-        load_scene(write_scene(tmp_path, d, "gap01.yaml"))
+        load_scene(write_scene(tmp_path, d, "gap02.yaml"))
