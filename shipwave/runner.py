@@ -49,6 +49,7 @@ def run_scene(cfg, out, quiet=False, checkpoint_interval=None, resume=None):
     ``checkpoint_interval`` [s]: write checkpoints at that simulated interval (:mod:`solver.checkpoint`);
     ``resume``: ``(checkpoint, extra_record)`` of :func:`shipwave.restart.load_restart` -- continue
     from the checkpoint (no packing or relaxation: its state is the packed, relaxed one)."""
+    from solver.parallel import mpi_world_size
     from solver.parallel.launch import time_loop
 
     from .config import SceneError
@@ -61,6 +62,11 @@ def run_scene(cfg, out, quiet=False, checkpoint_interval=None, resume=None):
         print(f"shipwave: {exc}", file=sys.stderr)
         raise SystemExit(2)
     Simulation = time_loop(scene)  # noqa: N806  (serial, open-channel or, under mpiexec, distributed)
+    if cfg.particle_shifting is not None and mpi_world_size() > 1:  # its sums have no halo (solver.shifting)
+        print(f"shipwave: {cfg.source}: particle_shifting: runs in one process only (its sums hold no other "
+              "rank's particles). Fix: run this scene without mpiexec, or remove particle_shifting:. "
+              "Nothing was written.", file=sys.stderr)
+        raise SystemExit(2)
     extra = {"scene_file": str(cfg.source), "scene_config": cfg.to_dict()}
     if "multi_resolution_layout" in scene.description:  # the two lattices' particle counts and spacings
         # (at the end the bands' boundary writes this entry again with the pair evaluations per band added)

@@ -12,10 +12,12 @@ from solver import Scene, concatenate, hydrostatic_block
 from solver.boundaries import MirrorWalls, WallPlane
 from solver.kernels import get_kernel
 from solver.multi_resolution import TwoBandDiagnostics
+from solver.shifting import ParticleShifting
 from solver.terms import (AntuonoDensityDiffusion, ArtificialViscosity, Continuity, Gravity, LinearEOS,
                           MolteniColagrossiDensityDiffusion, PressureGradient)
 
 from .bodies import body_elements, remove_inside
+from .config.derived import reference_speed
 
 _DIFFUSION = {
     "antuono": AntuonoDensityDiffusion,
@@ -61,6 +63,9 @@ def build_scene(cfg) -> Scene:
     walls = None
     if cfg.walls:
         walls = MirrorWalls([WallPlane.of(w.axis, w.side, w.position) for w in cfg.walls], phys.gravity)
+    if cfg.particle_shifting is not None:  # after each step (solver.shifting; closed scenes: the check)
+        further = further + (ParticleShifting(reference_speed(cfg.to_dict(provenance=False)),
+                                              cfg.particle_shifting.coefficient),)
     pair, body = terms_for(cfg)
     scene = Scene(
         name=cfg.name,

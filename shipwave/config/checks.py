@@ -28,6 +28,7 @@ def semantic_problems(d: dict, scale: float) -> list[Problem]:
     probs += _body_problems(d)
     probs += _thin_body_problems(d)
     probs += _relaxation_problems(d)
+    probs += _shifting_problems(d)
     probs += _packing_problems(d)
     probs += _multi_resolution_problems(d)
     probs += _extract_problems(d)
@@ -42,6 +43,20 @@ def _relaxation_problems(d: dict) -> list[Problem]:
         return [Problem(("relaxation",),
                         "is not available with open_boundaries (the inflow buffer is not relaxed at rest)",
                         "remove relaxation: from this scene, or the open_boundaries: section")]
+    return []
+
+
+def _shifting_problems(d: dict) -> list[Problem]:
+    # the shifting sums hold the fluid and the mirror images only (solver.shifting)
+    if d["particle_shifting"] is None:
+        return []
+    if d["bodies"]:
+        return [Problem(("particle_shifting",), "is not available with bodies (the surface elements are not in "
+                        "the shifting sums: particles next to a body would be pushed into it)",
+                        "remove particle_shifting:, or the bodies")]
+    if d["open_boundaries"] is not None:
+        return [Problem(("particle_shifting",), "is not available with open_boundaries (the buffers are not in "
+                        "the shifting sums)", "remove particle_shifting:, or the open_boundaries: section")]
     return []
 
 

@@ -17,7 +17,7 @@ from typing import Any
 from .derived import neighbour_reach, neighbour_skin, smoothing_length, support_radius
 
 __all__ = ["Vec3", "AXES", "Domain", "Wall", "FluidBlock", "Physics", "Numerics",
-           "RunSettings", "SceneConfig", "OpenBoundariesConfig", "Relaxation"]
+           "RunSettings", "SceneConfig", "OpenBoundariesConfig", "Relaxation", "ParticleShifting"]
 
 Vec3 = tuple[float, float, float]
 AXES = ("x", "y", "z")
@@ -205,6 +205,15 @@ class Relaxation:
 
 
 @dataclass(frozen=True)
+class ParticleShifting:
+    """Particle shifting after each step (``particle_shifting:``; solver.shifting)."""
+    coefficient: float
+
+    def to_dict(self) -> dict:
+        return {"coefficient": self.coefficient}
+
+
+@dataclass(frozen=True)
 class Packing:
     """Particle packing next to the bodies before t = 0 (``packing:``; solver.packing)."""
     iterations: int
@@ -254,6 +263,7 @@ class SceneConfig:
     packing: Any                 # Packing or None (no packing)
     multi_resolution: Any        # MultiResolution or None (one resolution)
     extract: ExtractSettings
+    particle_shifting: Any       # ParticleShifting or None (no shifting)
     scale: float = 1.0           # dx multiplier that was applied
     overrides: tuple[tuple[str, Any], ...] = field(default=(), compare=False, hash=False)
 
@@ -292,6 +302,8 @@ class SceneConfig:
             out["packing"] = self.packing.to_dict()
         if self.multi_resolution is not None:
             out["multi_resolution"] = self.multi_resolution.to_dict()
+        if self.particle_shifting is not None:
+            out["particle_shifting"] = self.particle_shifting.to_dict()
         if provenance:
             out["provenance"] = {
                 "source": str(self.source),

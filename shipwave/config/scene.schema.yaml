@@ -333,6 +333,31 @@ properties:
           acoustic modes of a column a few tens of h deep).
         x-fix: "give tau in seconds, > 0 (e.g. 10 h/c0), or null for the default"
         examples: [0.015]
+  particle_shifting:
+    type: [object, "null"]
+    default: null
+    additionalProperties: false
+    description: >-
+      Particle shifting after each step (solver/shifting.py; the delta-plus
+      SPH technique of Sun et al. 2017): every particle moves by
+      -C 4 h U dt sum_j [1 + 0.2 (W_ij/W(dx))^4] grad W_ij V_j towards a
+      uniform distribution, only tangentially near the free surface and not at
+      all on it, its density and velocity carried to first order.  It counters
+      the tensile instability (the rotating square) and the disorder of a
+      lattice whose volumes jump.  U is the scene's reference speed (the one
+      c0 is derived from).  Serial runs of closed scenes only: not with bodies,
+      open_boundaries or MPI ranks.  Optional; default null (no shifting).
+    x-fix: "give {coefficient: 1.0}, or null for no shifting"
+    examples: [{coefficient: 1.0}]
+    properties:
+      coefficient:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+        default: 1.0
+        description: "The shift coefficient C, > 0, at most 10. Default 1 (Sun et al. 2017: CFL Ma (2h)^2 with Ma = U/c0)."
+        x-fix: "give a coefficient between 0 and 10; 1 is Sun et al.'s"
+        examples: [1.0]
   packing:
     type: [object, "null"]
     default: null

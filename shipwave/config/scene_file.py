@@ -22,7 +22,8 @@ from .derived import derive_c0, snapshot_interval
 from .errors import Problem, SceneError, a_type_name, join_path, show
 from .limits import magnitude_problems
 from .model import (AXES, Body, Domain, ExtractSettings, FluidBlock, MultiResolution, Probe, Numerics,
-                    OpenBoundariesConfig, Packing, Physics, Relaxation, RunSettings, SceneConfig, Wall)
+                    OpenBoundariesConfig, Packing, ParticleShifting, Physics, Relaxation, RunSettings, SceneConfig,
+                    Wall)
 from .schema import fill_defaults, schema_problems
 from .yaml_io import _SceneLoader, read_scene_yaml
 
@@ -221,6 +222,8 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
     relaxation = None if rx is None else Relaxation(
         duration=float(rx["duration"]),
         damping_time=None if rx["damping_time"] is None else float(rx["damping_time"]))
+    ps = d["particle_shifting"]
+    shifting = None if ps is None else ParticleShifting(coefficient=float(ps["coefficient"]))
     pk = d["packing"]
     packing = None if pk is None else Packing(iterations=int(pk["iterations"]))
     mr = d["multi_resolution"]
@@ -249,7 +252,8 @@ def _build(d: dict, source: Path, scale: float, applied: tuple) -> SceneConfig:
                        fluid=fluid, physics=physics, numerics=numerics, run=settings,
                        source=source, scale=scale, overrides=applied, bodies=bodies, probes=probes,
                        open_boundaries=open_boundaries, relaxation=relaxation,
-                       packing=packing, extract=extract, multi_resolution=multi_resolution)
+                       packing=packing, extract=extract, multi_resolution=multi_resolution,
+                       particle_shifting=shifting)
 
 
 def _body(b: dict, source: Path) -> Body:

@@ -81,7 +81,7 @@ def test_the_model_carries_no_scene_defaults():
     provenance = {"scale", "overrides"}  # load_scene's arguments, not scene keys
     for cls in (model.Domain, model.Wall, model.FluidBlock, model.Body, model.Probe, model.Physics,
                 model.Numerics, model.RunSettings, model.OpenBoundariesConfig, model.Relaxation, model.Packing,
-                model.MultiResolution, model.ExtractSettings, model.SceneConfig):
+                model.MultiResolution, model.ParticleShifting, model.ExtractSettings, model.SceneConfig):
         for f in dataclasses.fields(cls):
             if f.name in provenance:
                 continue
