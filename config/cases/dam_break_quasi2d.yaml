@@ -48,7 +48,8 @@ fluid:                             # required, >= 1 block, filled on a cubic lat
 #   duration: 0.5                  #   s, > 0: every term on, u <- u exp(-dt/damping_time) after each step
 #   damping_time: null             #   s, > 0; null -> 10 h/c0; not with open_boundaries
 # particle_shifting: null          # optional, default null: delta-plus particle shifting after each step
-#   coefficient: 1.0               #   C in (0, 10]; serial closed scenes only (no bodies, open boundaries, MPI)
+#   coefficient: 1.0               #   C in (0, 10]; serial closed 3D scenes only (no bodies, open boundaries,
+#                                  #   MPI, or quasi-2D slab like this one)
 # packing: null                    # optional, default null: particles packed next to the bodies before t = 0
 #   iterations: 60                 #   1-10000; needs bodies; runs before relaxation (open channel: before the ramp)
 # multi_resolution: null           # optional, default null: two bands (fine under the surface, coarse below)

@@ -57,6 +57,23 @@ def _shifting_problems(d: dict) -> list[Problem]:
     if d["open_boundaries"] is not None:
         return [Problem(("particle_shifting",), "is not available with open_boundaries (the buffers are not in "
                         "the shifting sums)", "remove particle_shifting:, or the open_boundaries: section")]
+    # A quasi-2D slab (two mirror walls closer than twice the support) is a 2D flow only while its layers
+    # stay identical; the shifting moves a cubic lattice towards an isotropic one (a 1e-3 dx perturbation
+    # of the lattice grows in 30 shifts: tests/unit/solver/test_shifting.py), so the layers drift apart
+    # along the slab's normal and the flow turns 3D (the rotating square at C = 1: the 4 layers reach
+    # the z walls, velocities normal to the slab grow from 1e-16 to 2 % of omega L by t omega = 6).
+    n = d["numerics"]
+    reach = 2.0 * support_radius(n["kernel"], smoothing_length(n["h_over_dx"], n["dx"]))
+    sides = {(w["axis"], w["side"]) for w in d["walls"]}
+    for a, axis in enumerate(AXES):
+        width = d["domain"]["max"][a] - d["domain"]["min"][a]
+        if (axis, "min") in sides and (axis, "max") in sides and width < reach:
+            return [Problem(("particle_shifting",),
+                            f"is not available in a quasi-2D slab: the mirror walls at {axis} = "
+                            f"{d['domain']['min'][a]:g} and {d['domain']['max'][a]:g} m are {width:g} m apart, less "
+                            f"than twice the kernel support ({reach:g} m), and the shifting rearranges the slab's "
+                            f"layers along {axis} (the flow turns 3D)",
+                            f"remove particle_shifting:, or widen the slab along {axis} to at least {reach:g} m")]
     return []
 
 

@@ -19,8 +19,8 @@ central forces), the mean vorticity (Kelvin: the circulation round the free surf
 in inviscid flow), the kinetic energy (conserved in inviscid incompressible flow: its loss is the
 scheme's dissipation), the centre pressure against the analytic initial value, the arm tips' distance
 from the centre, and the particle distribution (voids enclosed in the fluid, closest pair).  Rows:
-delta = 0.1 at L/dx = 20 and 30, the Wendland C2 kernel and delta = 0 at L/dx = 20, and delta = 0.1 with
-the particle shifting (``particle_shifting:``, solver/shifting.py) at C = 1 and 0.5, L/dx = 20.
+delta = 0.1 at L/dx = 20 and 30, the Wendland C2 kernel and delta = 0 at L/dx = 20.  The particle
+shifting is refused in this quasi-2D slab (shipwave/config/checks.py: it rearranges the slab's layers).
 """
 import math
 import sys
@@ -46,9 +46,6 @@ CASES = {
                                                                          "numerics.h_over_dx": 2.0}},
     "delta = 0 (no density diffusion), L/dx = 20": {"n": 20, "over": {"numerics.density_diffusion": "none"}},
     "delta = 0.1, L/dx = 30": {"n": 30, "over": {}},
-    "delta = 0.1, particle shifting C = 1, L/dx = 20": {"n": 20, "over": {"particle_shifting": {"coefficient": 1.0}}},
-    "delta = 0.1, particle shifting C = 0.5, L/dx = 20": {"n": 20,
-                                                          "over": {"particle_shifting": {"coefficient": 0.5}}},
 }
 
 

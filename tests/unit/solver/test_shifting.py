@@ -110,6 +110,36 @@ def test_refused_where_its_sums_are_incomplete(over, text):
     assert "particle_shifting" in str(err.value) and "remove particle_shifting:" in str(err.value)
 
 
+def test_refused_in_a_quasi_2d_slab():
+    from shipwave.config import SceneError, load_scene
+
+    scene = Path(__file__).resolve().parents[3] / "config" / "cases" / "dam_break_quasi2d.yaml"
+    with pytest.raises(SceneError, match="quasi-2D slab") as err:  # y walls 4 dx apart, support 4 dx
+        load_scene(scene, overrides={"particle_shifting": {"coefficient": 1.0}})
+    assert "widen the slab along y" in str(err.value)
+    load_scene(scene, overrides={"particle_shifting": {"coefficient": 1.0}, "domain.max": [0.6, 0.04, 0.3],
+                                 "fluid.0.box.max": [0.1, 0.04, 0.2]})  # 8 dx: accepted
+
+
+@pytest.mark.parametrize("kernel, h_over_dx, growth", [("wendland_c2", 1.33, 40.0), ("gaussian", 1.33, 1.4)])
+def test_cubic_lattice_is_rearranged(kernel, h_over_dx, growth):
+    """The cubic lattice is an equilibrium of the shifting but not a stable one: a 1e-3 dx perturbation
+    grows (measured in 30 shifts of 0.6 h^2: 75x Wendland C2, 1.6x Gaussian, h/dx = 1.33; 2.0x Wendland
+    h/dx = 2), the particles move towards an isotropic arrangement.  Harmless in 3D, it breaks a quasi-2D
+    slab's identical layers (hence the refusal above)."""
+    k, h = get_kernel(kernel), h_over_dx * DX
+    f = hydrostatic_block(np.zeros(3), np.full(3, 16 * DX), DX, 1000.0, 10.0, 0.0)
+    x0 = f.x.copy()
+    lo, hi = x0.min(axis=0), x0.max(axis=0)
+    inside = np.all((x0 > lo + 5 * DX) & (x0 < hi - 5 * DX), axis=1)
+    f.x += np.random.default_rng(1).uniform(-1e-3, 1e-3, f.x.shape) * DX
+    e0 = np.abs(f.x - x0)[inside].max()
+    shifter = ParticleShifting(1.0)
+    for _ in range(30):
+        shifter.shift(f, k, h, DX, dt=0.6 * h / 4.0, eos=EOS)  # 4 h U dt = 0.6 h^2
+    assert np.abs(f.x - x0)[inside].max() / e0 > growth
+
+
 def test_refused_with_open_boundaries():
     from shipwave.config import SceneError, load_scene
 
