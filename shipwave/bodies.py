@@ -110,6 +110,7 @@ def _hull(cfg, j, b, size):
             hull = read_elements(b.param("path"))
             check_body_fits(hull, cfg.domain.min, cfg.domain.max, cfg.numerics.dx)  # units, place (HullError)
             _check_file_element_size(cfg, j, b, hull)
+            _check_file_thickness(cfg, j, hull)
             return hull
         from .hull import make_body
 
@@ -139,6 +140,19 @@ def _check_file_element_size(cfg, j, b, hull):
         f"mesh the body for this run: shipwave hull ... --scene {cfg.source} --scene-scale {cfg.scale:g} "
         f"--out FILE (element size {default_element_size('file', 1.0):g} h), or run at a coarser --scale",
         key=f"bodies[{j}].file")
+
+
+def _check_file_thickness(cfg, j, hull):
+    """The scene check of bodies thinner than the kernel support (shipwave.config.checks), with the
+    file's bounding box, which the scene loader cannot know."""
+    from .config import SceneError
+    from .config.checks import thin_body_problems
+    from .config.schema import fill_defaults
+
+    V = np.asarray(hull.vertices, float)
+    d = fill_defaults(cfg.to_dict(provenance=False))
+    for p in thin_body_problems(d, {j: (V.min(axis=0).tolist(), V.max(axis=0).tolist())}):
+        raise SceneError(str(cfg.source), p.problem, p.fix, key=".".join(map(str, p.path)))
 
 
 def remove_inside(fluid: FluidParticles, elements, gap: float) -> FluidParticles:

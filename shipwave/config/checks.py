@@ -16,7 +16,7 @@ from .derived import (ELEMENT_SIZE_DEFAULT, ELEMENT_SIZE_LIMIT, default_element_
 from .errors import Problem, SceneWarning, show
 from .model import AXES
 
-__all__ = ["semantic_problems", "derive_c0", "reference_speed", "scene_warnings"]
+__all__ = ["semantic_problems", "derive_c0", "reference_speed", "scene_warnings", "thin_body_problems"]
 
 
 def semantic_problems(d: dict, scale: float) -> list[Problem]:
@@ -252,6 +252,10 @@ THIN_BODY_MIN_DISTANCE = 0.25
 
 
 def _thin_body_problems(d: dict) -> list[Problem]:
+    return thin_body_problems(d)
+
+
+def thin_body_problems(d: dict, file_extents: dict | None = None) -> list[Problem]:
     """A fill that keeps particles closer than :data:`THIN_BODY_MIN_DISTANCE` to a face of a body thinner
     than the kernel support, without ``packing:``.
 
@@ -265,8 +269,7 @@ def _thin_body_problems(d: dict) -> list[Problem]:
     nearest lattice plane (a block's planes lie at its min + (i + 1/2) dx) that the fill keeps in front
     of the face (at least the gap from it); for a curved hull, the gap itself.  With ``packing:`` it is
     accepted: packing moves the particles before t = 0, and no particle crossed or entered the packed
-    gap-0 plates during the run (the packed Wigley hull at --scale 4, 2.4 dx wide, has none inside).  A
-    hull file's geometry is not read here (it may not exist yet when the scene is loaded).
+    gap-0 plates during the run (the packed Wigley hull at --scale 4, 2.4 dx wide, has none inside).
     """
     nu = d["numerics"]
     gap = nu["body_fill_gap"]
@@ -280,7 +283,7 @@ def _thin_body_problems(d: dict) -> list[Problem]:
     fluid = blocks + [_mirrored(lo, hi, a, pos) for lo, hi in blocks for a, _, pos in walls]
     out = []
     for j, b in enumerate(d["bodies"]):
-        extent = _body_extent(b)
+        extent = _body_extent(b) if "file" not in b else (file_extents or {}).get(j)
         if extent is None:
             continue
         for a, ax in enumerate(AXES):

@@ -158,3 +158,22 @@ def test_the_existing_gap_test_cube_is_accepted(tmp_path):
     d["bodies"][0]["box"] = {"min": [0.047] * 3, "max": [0.082] * 3}  # faces 0.2 dx from the planes
     with pytest.raises(SceneError, match="0.035 m thick across x"):
         load_scene(write_scene(tmp_path, d, "gap02.yaml"))
+
+
+def test_a_thin_hull_file_is_refused_when_the_scene_is_built(tmp_path):
+    """A hull file's thickness is known only once the file is read (shipwave.bodies): the same refusal
+    then, before any particle is placed; with a gap of 0.25 dx it builds."""
+    from shipwave.hull import make_body, write_elements
+    from shipwave.scenes import build_scene
+
+    h = 1.33 * DX
+    write_elements(tmp_path / "plate.h5", make_body("box", element_size=0.5 * h, lo=(0.19, -0.02, 0.05),
+                                                    hi=(0.21, 0.1, 0.3), any_size=True, hydrostatics=False))
+    cfg = load_scene(write_scene(tmp_path, _tank({"file": "plate.h5"})))  # loads: the file is not read yet
+    with pytest.raises(SceneError) as err:
+        build_scene(cfg)
+    msg = str(err.value)
+    assert err.value.key == "numerics.body_fill_gap" and str(cfg.source) in msg
+    assert "body 'plate' (bodies[0]) is 0.02 m thick across x" in msg and "as close as 0 dx" in msg
+    assert "Fix: use body_fill_gap >= 0.25" in msg and "\n" not in msg
+    build_scene(load_scene(write_scene(tmp_path, _tank({"file": "plate.h5"}, gap=0.25))))
