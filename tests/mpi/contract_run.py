@@ -99,23 +99,33 @@ def main(argv=None):
     for mode in a.modes:
         halo = "narrow" if mode == "no-gradient-exchange" else mode
         Halo.exchange_gradient = (lambda self, ex, grad: None) if mode == "no-gradient-exchange" else exchange_gradient
-        scene = SCENES[a.scene]()
-        lay = Slabs(comm, halo=halo, rebalance_threshold=np.inf,
-                    cuts=decomposition_cuts(scene, comm.Get_size(), halo, a.cuts))
-        sim = Simulation(scene, 1.0, layout=lay, progress_interval_s=0)
-        cuts_before = lay.decomposition.cuts.copy()
-        for _ in range(n1):
-            sim.advance()
-        migrated_before = lay.migrated
-        lay.rebalance_threshold = 0.05
-        for _ in range(n2):
-            sim.advance()
-        g = lay.gather(sim.fluid)
-        if comm.rank == 0:
-            save(out / f"{mode}.npz", g, time=sim.time, steps=sim.step, migrated_before_rebalance=migrated_before,
-                 migrated=lay.migrated, rebalances=lay.rebalances, rebalance_moved=lay.rebalance_moved,
-                 cuts_before=cuts_before, cuts_after=lay.decomposition.cuts)
+        run_on_slabs(comm, SCENES[a.scene](), halo, a.cuts, n1, n2, out / f"{mode}.npz")
     return 0
+
+
+def run_on_slabs(comm, scene, halo, cuts, n1, n2, path, measure=None):
+    """``n1`` steps on slabs with the given starting cuts and no rebalance, then ``n2`` with the rebalance
+    on (threshold 0.05); rank 0 saves the gathered state, the migration and rebalance counters, the cuts
+    before and after, and ``measure(sim)``'s entries (computed on every rank) to ``path``."""
+    from solver import Simulation
+    from solver.parallel import Slabs
+
+    lay = Slabs(comm, halo=halo, rebalance_threshold=np.inf,
+                cuts=decomposition_cuts(scene, comm.Get_size(), halo, cuts))
+    sim = Simulation(scene, 1.0, layout=lay, progress_interval_s=0)
+    cuts_before = lay.decomposition.cuts.copy()
+    for _ in range(n1):
+        sim.advance()
+    migrated_before = lay.migrated
+    lay.rebalance_threshold = 0.05
+    for _ in range(n2):
+        sim.advance()
+    g = lay.gather(sim.fluid)
+    extra = measure(sim) if measure is not None else {}
+    if comm.rank == 0:
+        save(path, g, time=sim.time, steps=sim.step, migrated_before_rebalance=migrated_before,
+             migrated=lay.migrated, rebalances=lay.rebalances, rebalance_moved=lay.rebalance_moved,
+             cuts_before=cuts_before, cuts_after=lay.decomposition.cuts, **extra)
 
 
 #: unbalanced starting cuts (neighbour cells of 0.042 m) of the long-column scenes: a cut in the front region

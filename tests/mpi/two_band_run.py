@@ -20,7 +20,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parents[1]))
 
-from contract_run import decomposition_cuts, save  # noqa: E402
+from contract_run import run_on_slabs, save  # noqa: E402
 
 #: the fine band: 4 layers of dx = 0.01 m (one kernel support, 3h = 0.0399 m) under the column's top,
 #: 1.5 dx below: 800 fine and 495 coarse particles
@@ -53,7 +53,6 @@ def main(argv=None):
     ap.add_argument("--serial", action="store_true")
     a = ap.parse_args(argv)
     from solver import Simulation
-    from solver.parallel import Slabs
     from solver.parallel.comm import world
 
     comm = world()
@@ -65,23 +64,7 @@ def main(argv=None):
             sim.advance()
         save(out / "serial.npz", sim.fluid, time=sim.time, steps=sim.step, **bands(sim))
     for mode in a.modes:
-        scene = two_band_scene()
-        lay = Slabs(comm, halo=mode, rebalance_threshold=np.inf,
-                    cuts=decomposition_cuts(scene, comm.Get_size(), mode, a.cuts))
-        sim = Simulation(scene, 1.0, layout=lay, progress_interval_s=0)
-        cuts_before = lay.decomposition.cuts.copy()
-        for _ in range(n1):
-            sim.advance()
-        migrated_before = lay.migrated
-        lay.rebalance_threshold = 0.05
-        for _ in range(n2):
-            sim.advance()
-        g = lay.gather(sim.fluid)
-        measured = bands(sim)
-        if comm.rank == 0:
-            save(out / f"{mode}.npz", g, time=sim.time, steps=sim.step, migrated_before_rebalance=migrated_before,
-                 migrated=lay.migrated, rebalances=lay.rebalances, rebalance_moved=lay.rebalance_moved,
-                 cuts_before=cuts_before, cuts_after=lay.decomposition.cuts, **measured)
+        run_on_slabs(comm, two_band_scene(), mode, a.cuts, n1, n2, out / f"{mode}.npz", measure=bands)
     return 0
 
 
