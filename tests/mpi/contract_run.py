@@ -103,15 +103,16 @@ def main(argv=None):
     return 0
 
 
-def run_on_slabs(comm, scene, halo, cuts, n1, n2, path, measure=None):
-    """``n1`` steps on slabs with the given starting cuts and no rebalance, then ``n2`` with the rebalance
-    on (threshold 0.05); rank 0 saves the gathered state, the migration and rebalance counters, the cuts
-    before and after, and ``measure(sim)``'s entries (computed on every rank) to ``path``."""
+def run_on_slabs(comm, scene, halo, cuts, n1, n2, path, measure=None, slabs=None, **slab_options):
+    """``n1`` steps on slabs (class ``slabs``, default Slabs) with the given starting cuts and no
+    rebalance, then ``n2`` with the rebalance on (threshold 0.05); rank 0 saves the gathered state, the
+    migration and rebalance counters, the cuts before and after, and ``measure(sim)``'s entries
+    (computed on every rank: it may be collective) to ``path``."""
     from solver import Simulation
     from solver.parallel import Slabs
 
-    lay = Slabs(comm, halo=halo, rebalance_threshold=np.inf,
-                cuts=decomposition_cuts(scene, comm.Get_size(), halo, cuts))
+    lay = (slabs or Slabs)(comm, halo=halo, rebalance_threshold=np.inf,
+                           cuts=decomposition_cuts(scene, comm.Get_size(), halo, cuts), **slab_options)
     sim = Simulation(scene, 1.0, layout=lay, progress_interval_s=0)
     cuts_before = lay.decomposition.cuts.copy()
     for _ in range(n1):
@@ -168,30 +169,14 @@ def run_sizes(a, comm, out, n1, n2, Simulation, Slabs):
     for size, balance in runs:
         sub = comm.Split(0 if rank < size else 1, rank)
         if rank < size:
-            scene = SCENES[a.scene]()
-            cls = metered(Slabs) if balance == "work" else Slabs
-            lay = cls(sub, halo="wide", rebalance_threshold=np.inf,
-                      cuts=decomposition_cuts(scene, size, "wide", SKEWED[size]), balance=balance)
-            sim = Simulation(scene, 1.0, layout=lay, progress_interval_s=0)
-            cuts_before = lay.decomposition.cuts.copy()
-            for _ in range(n1):
-                sim.advance()
-            migrated_before = lay.migrated
-            lay.rebalance_threshold = 0.05
-            for _ in range(n2):
-                sim.advance()
-            g = lay.gather(sim.fluid)
-            counts = np.array(sub.allgather(sim.fluid.n))
-            if rank == 0:
-                forces = sim.body_forces() if getattr(sim.rhs, "bodies", None) is not None else {}
-                extra = {f"force_{k}": np.concatenate(v) for k, v in forces.items()}
-                name = f"wide_{size}ranks" + ("_work" if balance == "work" else "")
-                save(out / f"{name}.npz", g, time=sim.time, steps=sim.step,
-                     migrated_before_rebalance=migrated_before, migrated=lay.migrated, rebalances=lay.rebalances,
-                     rebalance_moved=lay.rebalance_moved, cuts_before=cuts_before,
-                     cuts_after=lay.decomposition.cuts, counts=counts, **extra)
-            elif getattr(sim.rhs, "bodies", None) is not None:
-                sim.body_forces()  # collective
+            def measure(sim):
+                forces = sim.body_forces() if getattr(sim.rhs, "bodies", None) is not None else {}  # collective
+                return {"counts": np.array(sub.allgather(sim.fluid.n)),
+                        **{f"force_{k}": np.concatenate(v) for k, v in forces.items() if rank == 0}}
+
+            name = f"wide_{size}ranks" + ("_work" if balance == "work" else "")
+            run_on_slabs(sub, SCENES[a.scene](), "wide", SKEWED[size], n1, n2, out / f"{name}.npz", measure=measure,
+                         slabs=metered(Slabs) if balance == "work" else None, balance=balance)
         sleeping_barrier(comm)  # idle ranks sleep instead of spinning on the 2 cores
         sub.Free()
     if a.serial and rank == 0:
