@@ -1,0 +1,133 @@
+"""Two-band hydrostatic tank: the still-water acceptance of the multi-resolution layer (seed §V.B).
+
+Usage (from the repository root; four runs of ~1 000–2 000 particles to t sqrt(g/H) = 30):
+
+    python validation/multi_resolution/tank.py --out results/validation/multi_resolution/tank \\
+        --json validation/multi_resolution/tank_metrics.json [--only NAME ...]
+
+``config/cases/hydrostatic_tank.yaml`` (H = 0.2 m, dx = 0.01 m) on a 0.1 m square footprint (mirror walls
+make the footprint irrelevant for still water), each row to t sqrt(g/H) = 30:
+
+* ``single``: one resolution (the reference);
+* ``two-band``: ``multi_resolution: {band_depth: 0.08, ratio: 1.5}`` (8 fine layers under the surface,
+  coarse particles 1.5 dx apart below, one h);
+* the same two with ``particle_shifting: {coefficient: 1}``.
+
+Measured: the kinetic energy relative to M g H / 2 in windows of 5 time units and its plateau (mean over
+the last fifth, as validation/hydrostatic_tank); on the final state the pressure across the interface
+(p - rho0 g (H - z) of the fine particles within one coarse spacing above it against the coarse ones
+within one below, relative to rho0 g H), the interface drift (the lowest fine particle and the highest
+coarse one against their initial levels, in fine dx), the bottom pressure and the coarse particles within
+2h of the free surface.  The acceptance: jump <= 0.5 % of rho0 g H, drift <= 0.5 dx, plateau <= 2 x the
+single-resolution run's.
+"""
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+SCENE = ROOT / "config" / "cases" / "hydrostatic_tank.yaml"
+FOOTPRINT = 0.1
+T_NONDIM = 30.0
+BAND = {"band_depth": 0.08, "ratio": 1.5}
+ROWS = {
+    "single": {},
+    "two-band": {"multi_resolution": BAND},
+    "single, shifting C = 1": {"particle_shifting": {"coefficient": 1.0}},
+    "two-band, shifting C = 1": {"multi_resolution": BAND, "particle_shifting": {"coefficient": 1.0}},
+}
+
+
+def run_row(over, t_nondim=T_NONDIM):
+    """One run; returns (metrics, config)."""
+    from shipwave.analysis.hydrostatic_tank import bottom_pressure
+    from shipwave.config import load_scene
+    from shipwave.scenes import build_scene
+    from solver import Simulation
+
+    base = {"domain.max": [FOOTPRINT, FOOTPRINT, 0.25], "fluid.0.box.max": [FOOTPRINT, FOOTPRINT, 0.2]}
+    cfg = load_scene(SCENE, overrides={**base, **over})
+    depth, g, rho0 = cfg.fluid[0].max[2] - cfg.fluid[0].min[2], cfg.physics.g, cfg.physics.rho0
+    t_end = t_nondim / math.sqrt(g / depth)
+    scene = build_scene(cfg)
+    order0 = np.argsort(scene.fluid.id)
+    x0, m = scene.fluid.x[order0].copy(), scene.fluid.m[order0].copy()  # the initial state, in id order
+    sim = Simulation(scene, t_end=t_end, diagnostics_interval=t_end / 600, progress_interval_s=0)
+    t0 = time.perf_counter()
+    rec = sim.run()
+    wall = time.perf_counter() - t0
+    out = {"status": rec["status"], "error": rec.get("error"), "wall_time_s": wall, "steps": int(sim.step),
+           "n_particles": int(sim.fluid.n), "dx_m": scene.dx, "h_m": scene.h, "c0_m_s": scene.eos.c0,
+           "pair_interactions": rec.get("pair_interactions")}
+    if rec["status"] != "completed":
+        return out, cfg
+    f = sim.fluid
+    t = np.array([r["time"] for r in sim.history]) * math.sqrt(g / depth)
+    ke = np.array([r["kinetic_energy"] for r in sim.history]) / (0.5 * m.sum() * g * depth)
+    out["kinetic_energy_windows"] = {f"{a}-{a + 5}": float(ke[(t >= a) & (t < a + 5)].mean())
+                                     for a in range(0, int(t_nondim), 5)}
+    out["kinetic_energy_plateau_rel"] = float(ke[t >= 0.8 * t[-1]].mean())
+    out["kinetic_energy_peak_rel"] = float(ke.max())
+    p = scene.eos.pressure(f.rho)
+    out["bottom_pressure_rel_error"] = bottom_pressure(f.x, f.rho, p, scene.dx, g) / (rho0 * g * depth) - 1.0
+    bands = [b for b in sim.boundaries if b.name == "multi_resolution"]
+    if bands:
+        mr = bands[0].record(sim)
+        order = np.argsort(f.id)
+        x, pp, coarse = f.x[order], p[order], np.asarray(f.m[order]) > mr["coarse_mass_threshold_kg"]
+        coarse0 = m > mr["coarse_mass_threshold_kg"]
+        z_i, dxc = mr["interface_z"], max(sp[2] for sp in mr["coarse_spacing"])
+        resid = pp - rho0 * g * (depth - x[:, 2])
+        above = ~coarse & (x[:, 2] < z_i + dxc)
+        below = coarse & (x[:, 2] > z_i - dxc)
+        out["interface_z_m"] = z_i
+        out["pressure_jump_rel"] = float((resid[above].mean() - resid[below].mean()) / (rho0 * g * depth))
+        out["pressure_residual_fine_rel"] = float(resid[above].mean() / (rho0 * g * depth))
+        out["pressure_residual_coarse_rel"] = float(resid[below].mean() / (rho0 * g * depth))
+        out["fine_bottom_drift_dx"] = float((x[~coarse, 2].min() - x0[~coarse0, 2].min()) / scene.dx)
+        out["coarse_top_drift_dx"] = float((x[coarse, 2].max() - x0[coarse0, 2].max()) / scene.dx)
+        out["n_coarse_near_surface_max"] = int(max(r["n_coarse_near_surface"] for r in sim.history))
+        out["particles_per_band"] = mr["particles_per_band"]
+        out["pair_evaluations_mean_per_rhs_evaluation"] = mr["pair_evaluations_mean_per_rhs_evaluation"]
+    return out, cfg
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", default="results/validation/multi_resolution/tank")
+    ap.add_argument("--json", default=None, help="also write the metrics here (rows merged into an existing file)")
+    ap.add_argument("--only", nargs="*", default=None, help="row names (default: all)")
+    ap.add_argument("--t-nondim", type=float, default=T_NONDIM, help="run length, t sqrt(g/H) (a quick look)")
+    args = ap.parse_args(argv)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    from solver.io.run_record import cpu_model  # the CPU in the JSON (machines differ)
+
+    target = Path(args.json) if args.json else out / "metrics.json"
+    doc = json.loads(target.read_text()) if target.is_file() else {}
+    doc.update(scene="config/cases/hydrostatic_tank.yaml", footprint_m=FOOTPRINT, t_sqrt_g_over_H=args.t_nondim,
+               band=BAND, cpu=cpu_model(), command="python validation/multi_resolution/tank.py --json "
+               "validation/multi_resolution/tank_metrics.json")
+    rows = doc.setdefault("rows", {})
+    for name in args.only or ROWS:
+        metrics, _ = run_row(ROWS[name], args.t_nondim)
+        rows[name] = metrics
+        print(name, json.dumps({k: v for k, v in metrics.items() if not isinstance(v, dict)}), flush=True)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        target.write_text(json.dumps(doc, indent=2) + "\n")
+    single = rows.get("single", {}).get("kinetic_energy_plateau_rel")
+    if single:
+        for r in rows.values():
+            if r.get("kinetic_energy_plateau_rel") is not None:
+                r["kinetic_energy_plateau_over_single"] = r["kinetic_energy_plateau_rel"] / single
+        target.write_text(json.dumps(doc, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
