@@ -95,6 +95,8 @@ properties:
               body: {type: string, description: "hull-profile/resistance: the body (default hull)"}
               column_width: {type: number, exclusiveMinimum: 0, description: "front: column width a [m]"}
               z_max: {type: number, description: "front: ignore Z_exp above this"}
+              x_window: {type: array, items: {type: number}, minItems: 2, maxItems: 2, description: "wave-pattern: x range analysed [m] (default: the bow to the steady-region limit)"}
+              y_window: {type: array, items: {type: number}, minItems: 2, maxItems: 2, description: "wave-pattern: |y| range of the Kelvin-angle cuts [m] (default: away from the hull)"}
               depth: {type: number, exclusiveMinimum: 0, description: "hydrostatic: still-water depth H [m]"}
               sim: {enum: [probes, eta_probes], description: "series: probes.csv of the run or eta_probes.nc"}
               mapping: {type: string, description: "series: column mapping file (config/reference/*.yaml)"}

@@ -14,7 +14,9 @@ cases:
     scales: [8]
     checkpoint_interval: 0.5         # simulated s: a killed or timed-out job resumes from the last one
     compare:
-      pattern: {kind: wave-pattern, fn: 0.328}
+      # Test4's steady region ends at x = 0.53 at t = 4: the default window is empty, this one is the
+      # validation's (docs/validation.md); no Kelvin angle can be fitted on it
+      pattern: {kind: wave-pattern, fn: 0.328, x_window: [0.0, 0.95], y_window: [0.12, 0.5]}
       resistance: {kind: resistance, fn: 0.328}
   test5:
     scene: config/cases/test5.yaml

@@ -285,7 +285,9 @@ class WavePattern(ShipKind):
                                           a.gravity, a.upstream_margin, targets)
 
     def ship_arguments(self, entry, f, resolve):
-        return f" --reference {f['michell']}"
+        windows = "".join(f" --{k.replace('_', '-')} {entry[k][0]} {entry[k][1]}" for k in ("x_window", "y_window")
+                          if k in entry)  # a domain too short for the default window (Test4's)
+        return f" --reference {f['michell']}" + windows
 
 
 #: every comparison kind by name, in the order of ``shipwave compare --help``

@@ -24,7 +24,7 @@ ENTRIES = {
     "jet": {"kind": "jet", "window": [4, 5.75]},
     "hull-profile": {"kind": "hull-profile", "fn": 0.316, "body": "hull", "reference": "profile.csv"},
     "resistance": {"kind": "resistance", "fn": 0.316},
-    "wave-pattern": {"kind": "wave-pattern", "fn": 0.316},
+    "wave-pattern": {"kind": "wave-pattern", "fn": 0.316, "x_window": [0.0, 0.95], "y_window": [0.12, 0.5]},
 }
 
 
@@ -54,6 +54,9 @@ def test_a_campaign_job_command_parses_with_the_kind_options(name):
     args = _parser().parse_args(argv)
     assert args.kind == name and args.out == "o" and args.case == "c"
     assert args.target == [f"{m}={v}" for m, v in sorted((entry.get("targets") or {}).items())]
+    for key in ("x_window", "y_window", "window"):  # a window the entry gives reaches the command
+        if key in entry:
+            assert getattr(args, key) == entry[key]
 
 
 def test_an_unknown_kind_names_the_kinds():
