@@ -6,7 +6,8 @@
 # the seed's columns beside ours at the scale run, with our error and wall time) -> report.
 # Scale 8 (dx/L = 0.02, D/dx = 3.15) is the coarsest at which both domains are whole numbers of dx:
 # Test4 35 k particles (~10-20 min on 2 cores), Test5 133 k (~2 h; see the headers of config/cases/test4.yaml,
-# test5.yaml for the finer scales).  Test6/Test7 need the two-band multi-resolution: not run.
+# test5.yaml for the finer scales).  Test6/Test7 need the two-band layer with a body and open
+# boundaries: not run.
 solver: {threads: 2}
 cases:
   test4:
@@ -27,10 +28,10 @@ cases:
       resistance: {kind: resistance, fn: 0.328}
   test6:
     enabled: false
-    pending_reason: "needs the two-band multi-resolution layer (not built yet)"
+    pending_reason: "needs the two-band layer with a body and open boundaries (refused today: still water only)"
     scene: config/cases/test4.yaml
   test7:
     enabled: false
-    pending_reason: "needs the two-band multi-resolution layer (not built yet)"
+    pending_reason: "needs the two-band layer with a body and open boundaries (refused today: still water only)"
     scene: config/cases/test4.yaml
 report: {title: "shipwave: seed Table III (Test4-Test7) at scale 8"}

@@ -1,12 +1,14 @@
 """Two-band hydrostatic tank: the still-water acceptance of the multi-resolution layer (seed §V.B).
 
-Usage (from the repository root; four runs of ~1 000–2 000 particles to t sqrt(g/H) = 30):
+Usage (from the repository root; four runs of ~1 000–2 000 particles to t sqrt(g/H) = 50, ~10 min on 2 idle cores):
 
     python validation/multi_resolution/tank.py --out results/validation/multi_resolution/tank \\
         --json validation/multi_resolution/tank_metrics.json [--only NAME ...]
 
 ``config/cases/hydrostatic_tank.yaml`` (H = 0.2 m, dx = 0.01 m) on a 0.1 m square footprint (mirror walls
-make the footprint irrelevant for still water), each row to t sqrt(g/H) = 30:
+make the footprint irrelevant for still water), each row to t sqrt(g/H) = 50 (the acceptance asks >= 30;
+the single-resolution cubic lattice rearranges between 20 and 30, its kinetic energy rising 400-fold, and
+settles after):
 
 * ``single``: one resolution (the reference);
 * ``two-band``: ``multi_resolution: {band_depth: 0.08, ratio: 1.5}`` (8 fine layers under the surface,
@@ -16,9 +18,9 @@ make the footprint irrelevant for still water), each row to t sqrt(g/H) = 30:
 Measured: the kinetic energy relative to M g H / 2 in windows of 5 time units and its plateau (mean over
 the last fifth, as validation/hydrostatic_tank); on the final state the pressure across the interface
 (p - rho0 g (H - z) of the fine particles within one coarse spacing above it against the coarse ones
-within one below, relative to rho0 g H), the interface drift (the lowest fine particle and the highest
-coarse one against their initial levels, in fine dx), the bottom pressure and the coarse particles within
-2h of the free surface.  The acceptance: jump <= 0.5 % of rho0 g H, drift <= 0.5 dx, plateau <= 2 x the
+within one below, relative to rho0 g H), the interface drift (the mean displacement of the lowest fine
+layer and of the highest coarse layer, and the largest of one particle, in fine dx), the bottom pressure
+and the coarse particles within 2h of the free surface.  The acceptance: jump <= 0.5 % of rho0 g H, drift <= 0.5 dx, plateau <= 2 x the
 single-resolution run's.
 """
 import argparse
@@ -33,7 +35,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 SCENE = ROOT / "config" / "cases" / "hydrostatic_tank.yaml"
 FOOTPRINT = 0.1
-T_NONDIM = 30.0
+T_NONDIM = 50.0  # as validation/hydrostatic_tank: the cubic lattice rearranges at t sqrt(g/H) ~ 20-30
 BAND = {"band_depth": 0.08, "ratio": 1.5}
 ROWS = {
     "single": {},
@@ -89,8 +91,16 @@ def run_row(over, t_nondim=T_NONDIM):
         out["pressure_jump_rel"] = float((resid[above].mean() - resid[below].mean()) / (rho0 * g * depth))
         out["pressure_residual_fine_rel"] = float(resid[above].mean() / (rho0 * g * depth))
         out["pressure_residual_coarse_rel"] = float(resid[below].mean() / (rho0 * g * depth))
-        out["fine_bottom_drift_dx"] = float((x[~coarse, 2].min() - x0[~coarse0, 2].min()) / scene.dx)
-        out["coarse_top_drift_dx"] = float((x[coarse, 2].max() - x0[coarse0, 2].max()) / scene.dx)
+        # the interface's drift: the mean displacement of the particles of the two layers that meet there
+        # (the lowest fine one, the highest coarse one, by their initial levels); and the largest excursion
+        # of one particle across the interface level (the highest coarse, the lowest fine particle)
+        fine_layer = ~coarse0 & (x0[:, 2] < x0[~coarse0, 2].min() + 0.5 * scene.dx)
+        coarse_layer = coarse0 & (x0[:, 2] > x0[coarse0, 2].max() - 0.5 * dxc)
+        dz = (x[:, 2] - x0[:, 2]) / scene.dx
+        out["fine_bottom_layer_drift_dx"] = float(dz[fine_layer].mean())
+        out["coarse_top_layer_drift_dx"] = float(dz[coarse_layer].mean())
+        out["fine_lowest_particle_drift_dx"] = float((x[~coarse, 2].min() - x0[~coarse0, 2].min()) / scene.dx)
+        out["coarse_highest_particle_drift_dx"] = float((x[coarse, 2].max() - x0[coarse0, 2].max()) / scene.dx)
         out["n_coarse_near_surface_max"] = int(max(r["n_coarse_near_surface"] for r in sim.history))
         out["particles_per_band"] = mr["particles_per_band"]
         out["pair_evaluations_mean_per_rhs_evaluation"] = mr["pair_evaluations_mean_per_rhs_evaluation"]
