@@ -7,7 +7,7 @@ Usage (from the repository root; four runs of ~1 000–2 000 particles to t sqrt
 
 ``config/cases/hydrostatic_tank.yaml`` (H = 0.2 m, dx = 0.01 m) on a 0.1 m square footprint (mirror walls
 make the footprint irrelevant for still water), each row to t sqrt(g/H) = 50 (the acceptance asks >= 30;
-the single-resolution cubic lattice rearranges between 20 and 30, its kinetic energy rising 400-fold, and
+the single-resolution cubic lattice rearranges between 20 and 30, its kinetic energy rising ~470-fold, and
 settles after):
 
 * ``single``: one resolution (the reference);
