@@ -60,8 +60,7 @@ def _shifting_problems(d: dict) -> list[Problem]:
     # A quasi-2D slab (two mirror walls closer than twice the support) is a 2D flow only while its layers
     # stay identical; the shifting moves a cubic lattice towards an isotropic one (a 1e-3 dx perturbation
     # of the lattice grows in 30 shifts: tests/unit/solver/test_shifting.py), so the layers drift apart
-    # along the slab's normal and the flow turns 3D (the rotating square at C = 1: the 4 layers reach
-    # the z walls, velocities normal to the slab grow from 1e-16 to 2 % of omega L by t omega = 6).
+    # along the slab's normal and the flow turns 3D.
     n = d["numerics"]
     reach = 2.0 * support_radius(n["kernel"], smoothing_length(n["h_over_dx"], n["dx"]))
     sides = {(w["axis"], w["side"]) for w in d["walls"]}

@@ -1,9 +1,10 @@
 """Two-band hydrostatic tank: the still-water acceptance of the multi-resolution layer (seed §V.B).
 
-Usage (from the repository root; four runs of ~1 000–2 000 particles to t sqrt(g/H) = 50, ~10 min on 2 idle cores):
+Usage (from the repository root; four runs of ~1 000–2 000 particles to t sqrt(g/H) = 50; 26 min in all
+on the shared 2 cores, the rows' wall_time_s in metrics.json):
 
     python validation/multi_resolution/tank.py --out results/validation/multi_resolution/tank \\
-        --json validation/multi_resolution/tank_metrics.json [--only NAME ...]
+        --json validation/multi_resolution/metrics.json [--only NAME ...]
 
 ``config/cases/hydrostatic_tank.yaml`` (H = 0.2 m, dx = 0.01 m) on a 0.1 m square footprint (mirror walls
 make the footprint irrelevant for still water), each row to t sqrt(g/H) = 50 (the acceptance asks >= 30;
@@ -122,7 +123,7 @@ def main(argv=None):
     doc = json.loads(target.read_text()) if target.is_file() else {}
     doc.update(scene="config/cases/hydrostatic_tank.yaml", footprint_m=FOOTPRINT, t_sqrt_g_over_H=args.t_nondim,
                band=BAND, cpu=cpu_model(), command="python validation/multi_resolution/tank.py --json "
-               "validation/multi_resolution/tank_metrics.json")
+               "validation/multi_resolution/metrics.json")
     rows = doc.setdefault("rows", {})
     for name in args.only or ROWS:
         metrics, _ = run_row(ROWS[name], args.t_nondim)
