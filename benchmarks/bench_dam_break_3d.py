@@ -14,7 +14,11 @@ For each thread count: one warm-up run (JIT compilation excluded), then
   table rebuilt every step as in a developed dam break (``--reuse-table`` measures reuse instead);
 * memory per particle (particle arrays, neighbour table, integrator buffers; also peak RSS);
 * simulated-time throughput: particles x (simulated time / (h/c0)) per wall second;
-* CPU steal time seen during the runs (/proc/stat), since this machine is shared.
+* CPU steal time seen during the runs (/proc/stat), since this machine is shared;
+* in the same process, the reference gather of ``benchmarks/reference_gather.py`` (the two passes in the
+  plainest numba form) on the pass benchmark's jittered cube of 48^3 particles (223 neighbours), and the
+  full right-hand side's pair rate over the reference's rate for both passes;
+* the CPU model, its vector flags and the instruction set the code was compiled for (``NUMBA_CPU_NAME``).
 Prints a markdown table and writes the JSON.
 """
 import argparse
@@ -28,6 +32,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # reference_gather beside this script
 SCENE = ROOT / "config" / "cases" / "dam_break_3d.yaml"
 
 
@@ -111,6 +116,17 @@ def main(argv=None):
         med["timers_s"] = runs[0]["timers_s"]
         med["repeats"] = [{k: r[k] for k in ("step_s", "pairs_per_s", "steal_fraction")} for r in runs]
         results[str(nt)] = med
+    from reference_gather import jittered_cube, reference_rates
+
+    from solver.io.run_record import compiled_code_target, cpu_model, cpu_vector_flags
+
+    reference = reference_rates(jittered_cube(48)[0], args.threads, args.repeats)
+    for nt, r in results.items():
+        ref = reference[int(nt)]
+        # both passes of the reference in the same proportion as the right-hand side's: one of each
+        both = 2.0 / (1.0 / ref["pass1_Mpairs_s"] + 1.0 / ref["pass2_Mpairs_s"])
+        r["reference_gather_both_passes_Mpairs_s"] = both
+        r["over_reference"] = r["pairs_per_s"] / 1e6 / both
     out = {
         "benchmark": "3D dam break (config/cases/dam_break_3d.yaml), gaussian kernel, h/dx = 1.33, RK4",
         "command": "python " + " ".join([os.path.relpath(__file__, ROOT)] + (argv or sys.argv[1:])),
@@ -119,6 +135,10 @@ def main(argv=None):
         "table_rebuilt_every_step": not args.reuse_table,
         "machine": {"cpus": os.cpu_count(), "processor": platform.processor(), "python": platform.python_version(),
                     "numba": numba.__version__},
+        "cpu": cpu_model(),
+        "cpu_flags": cpu_vector_flags(),
+        "compiled_for": compiled_code_target(),
+        "reference_gather": {str(k): v for k, v in reference.items()},
         "peak_rss_bytes": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024,
         "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
         "threads": results,
@@ -128,13 +148,13 @@ def main(argv=None):
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(out, indent=2))
     print("| threads | particles | neighbours | Mpairs/s | particle-RHS/s | particle-steps/s | neighbour share | "
-          "B/particle | sim-time throughput | steal |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          "B/particle | sim-time throughput | steal | over the reference gather |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for nt, r in results.items():
         print(f"| {nt} | {r['n_particles']:.0f} | {r['neighbours_mean']:.0f} | {r['pairs_per_s'] / 1e6:.0f} | "
               f"{r['particle_rhs_per_s']:.3g} | {r['particle_steps_per_s']:.3g} | "
               f"{100 * r['neighbour_search_share']:.0f} % | {r['bytes_per_particle']:.0f} | "
-              f"{r['simulated_time_throughput']:.3g} | {100 * r['steal_fraction']:.1f} % |")
+              f"{r['simulated_time_throughput']:.3g} | {100 * r['steal_fraction']:.1f} % | {r['over_reference']:.2f} |")
     if "pysph" in out:
         print("\n| threads | shipwave Mpairs/s | PySPH Mpairs/s | ratio |\n|---|---|---|---|")
         for nt, r in results.items():

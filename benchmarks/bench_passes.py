@@ -15,7 +15,6 @@ it: the yardstick every tuning is measured against, on whichever CPU runs it (it
 import argparse
 import json
 import math
-import statistics
 import sys
 import time
 from pathlib import Path
@@ -25,16 +24,6 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # reference_gather beside this script
-
-
-def median_time(fn, repeats):
-    fn()
-    ts = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts)
 
 
 @numba.njit(fastmath=True)
@@ -54,7 +43,7 @@ def main(argv=None):
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "passes.json"))
     args = ap.parse_args(argv)
 
-    from reference_gather import jittered_cube, seed_pass2
+    from reference_gather import jittered_cube, median_time, reference_rates, seed_pass2
 
     from solver.kernels import get_kernel
     from solver.neighbours import build_table
@@ -68,13 +57,8 @@ def main(argv=None):
     gp = make_gradient_pass(k.grad_factor)
     drho, acc = np.zeros(n), np.zeros((n, 3))
     npairs, fb, g2 = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int8), np.zeros((n, 3))
-    from reference_gather import csr_neighbours, reference_pass1, reference_pass2
+    from solver.io.run_record import compiled_code_target, cpu_model, cpu_vector_flags
 
-    from solver.io.run_record import cpu_model
-
-    start, nbr = csr_neighbours(x, R)
-    gr, fbr, drr, acr = np.zeros((n, 3)), np.zeros(n, dtype=np.int8), np.zeros(n), np.zeros((n, 3))
-    dhc, ahc = 0.1 * h * cs["c0"], 0.01 * h * cs["c0"] * cs["rho0"]
     reference = {}
     _exp_loop(10)
     t0 = time.perf_counter()
@@ -82,12 +66,7 @@ def main(argv=None):
     exp_ns = (time.perf_counter() - t0) / 1e8 * 1e9
     rows = []
     for nt in args.threads:
-        numba.set_num_threads(nt)
-        r1 = median_time(lambda: reference_pass1(x, rho, V, start, nbr, h, gr, fbr), args.repeats)
-        r2 = median_time(lambda: reference_pass2(x, v, rho, p, V, grad, start, nbr, h, dhc, ahc, drr, acr),
-                         args.repeats)
-        P_ref = int(np.diff(start).sum()) - n  # pairs inside the support, self excluded
-        reference[nt] = {"pass1_Mpairs_s": P_ref / r1 / 1e6, "pass2_Mpairs_s": P_ref / r2 / 1e6}
+        reference.update(reference_rates(cs, [nt], args.repeats, grad=grad))  # sets the thread count
         for skin in args.skins:
             reach = R * (1 + skin)
             first = build_table(x, x, reach, width_hint=400)  # sizes the next builds, as the solver's rebuilds
@@ -108,7 +87,8 @@ def main(argv=None):
                          "pass2_over_reference": P / t2 / 1e6 / reference[nt]["pass2_Mpairs_s"]})
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps({"command": "python benchmarks/bench_passes.py " + " ".join(argv or sys.argv[1:]),
-                                          "cpu": cpu_model(), "scalar_exp_ns": exp_ns,
+                                          "cpu": cpu_model(), "cpu_flags": cpu_vector_flags(),
+                                          "compiled_for": compiled_code_target(), "scalar_exp_ns": exp_ns,
                                           "reference_gather": reference, "rows": rows}, indent=2))
     print(f"scalar exp: {exp_ns:.1f} ns;  n = {n}, pairs/particle = {rows[0]['pairs_per_particle']:.0f}")
     print("| threads | skin | candidates/pair | build [s] | pass 1 [Mpairs/s] | pass 2 [Mpairs/s] | both [Mpairs/s] | "

@@ -24,18 +24,10 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-from solver.io.run_record import cpu_model
+from solver.io.run_record import cpu_model, cpu_vector_flags
 
 ROOT = Path(__file__).resolve().parents[1]
 
-
-
-def cpu_flags():
-    try:
-        flags = next(ln.split(":", 1)[1].split() for ln in open("/proc/cpuinfo") if ln.startswith("flags"))
-    except (OSError, StopIteration):
-        return []
-    return sorted(f for f in flags if f.startswith(("avx", "fma", "sse4")))
 
 
 def _warm(scene):
@@ -98,7 +90,7 @@ def main(argv=None):
         "scene": Path(args.scene).name, "scale": args.scale, "dx": scene.dx, "n_fluid": n,
         "n_elements": int(scene.bodies.n), "threads": numba.get_num_threads(), "steps": args.steps * args.rounds,
         "skin_over_support": cfg.numerics.neighbour_skin, "table_rebuilds_per_step": sim.rebuilds / max(sim.step, 1),
-        "cpu_model": cpu_model(), "cpu_flags": cpu_flags(), "load_average": os.getloadavg(),
+        "cpu_model": cpu_model(), "cpu_flags": cpu_vector_flags(), "load_average": os.getloadavg(),
         "step_s_median": median, "step_s_mean": mean, "step_s_mean_without_walls": mean_plain,
         "particle_steps_per_s": n / median,
         "split_s": {"fluid_passes": fluid, "wall_terms": walls, "buffers": buffers, "search": search, "rest": rest},

@@ -27,7 +27,8 @@ from solver.kernels.gaussian import SIGMA, SUPPORT
 from solver.rhs.gradient_pass import LAMBDA_MIN, MIN_NEIGHBOURS
 from solver.rhs.linalg3 import sym3_inverse, sym3_min_eigenvalue
 
-__all__ = ["csr_neighbours", "reference_pass1", "reference_pass2", "jittered_cube", "seed_pass2"]
+__all__ = ["csr_neighbours", "reference_pass1", "reference_pass2", "jittered_cube", "seed_pass2", "median_time",
+           "reference_rates"]
 
 
 def jittered_cube(n_side, dx=0.01, h_over_dx=1.33, jitter=0.05, seed=0, c0=20.0, rho0=1000.0):
@@ -152,3 +153,37 @@ def reference_pass2(x, v, rho, p, V, grad, start, nbr, h, delta_hc0, alpha_hc0_r
         acc[i, 0] = ax / rho[i]
         acc[i, 1] = ay / rho[i]
         acc[i, 2] = az / rho[i]
+
+
+def median_time(fn, repeats):
+    """Median wall time [s] of ``repeats`` calls of ``fn`` after one untimed call (compilation, first touch)."""
+    import statistics
+    import time
+
+    fn()
+    ts = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t0)
+    return statistics.median(ts)
+
+
+def reference_rates(case, threads, repeats, grad=None):
+    """The reference gather's pair rates on ``case`` (:func:`jittered_cube`) per thread count:
+    ``{nt: {"pass1_Mpairs_s", "pass2_Mpairs_s"}}`` (pairs inside the support, self excluded, over the
+    median time of ``repeats`` calls; numba's thread count is left at the last of ``threads``)."""
+    x, n, V, v, rho, p, h, R = (case[k] for k in ("x", "n", "V", "v", "rho", "p", "h", "R"))
+    if grad is None:
+        grad = np.random.default_rng(1).normal(size=(n, 3))
+    start, nbr = csr_neighbours(x, R)
+    gr, fbr, drr, acr = np.zeros((n, 3)), np.zeros(n, dtype=np.int8), np.zeros(n), np.zeros((n, 3))
+    dhc, ahc = 0.1 * h * case["c0"], 0.01 * h * case["c0"] * case["rho0"]
+    pairs = int(np.diff(start).sum()) - n
+    out = {}
+    for nt in threads:
+        numba.set_num_threads(nt)
+        t1 = median_time(lambda: reference_pass1(x, rho, V, start, nbr, h, gr, fbr), repeats)
+        t2 = median_time(lambda: reference_pass2(x, v, rho, p, V, grad, start, nbr, h, dhc, ahc, drr, acr), repeats)
+        out[nt] = {"pass1_Mpairs_s": pairs / t1 / 1e6, "pass2_Mpairs_s": pairs / t2 / 1e6}
+    return out

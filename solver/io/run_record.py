@@ -93,6 +93,33 @@ def cpu_model() -> str | None:
         return platform.processor() or None
 
 
+def cpu_vector_flags() -> list[str]:
+    """The processor's vector-instruction flags (``avx*``, ``fma``, ``sse4*`` of ``/proc/cpuinfo``; empty
+    elsewhere): whether AVX-512 is there decides which code the compiler can emit."""
+    try:
+        with open("/proc/cpuinfo") as fh:
+            flags = next(ln.split(":", 1)[1].split() for ln in fh if ln.startswith("flags"))
+    except (OSError, StopIteration):
+        return []
+    return sorted(f for f in flags if f.startswith(("avx", "fma", "sse4")))
+
+
+def compiled_code_target() -> str:
+    """The instruction set numba compiles for: ``NUMBA_CPU_NAME`` when set (e.g. ``haswell``: AVX2 code on
+    any newer processor), else the host's CPU name as LLVM knows it (``native (...)``)."""
+    import os
+
+    name = os.environ.get("NUMBA_CPU_NAME")
+    if name:
+        return name
+    try:
+        from llvmlite import binding
+
+        return f"native ({binding.get_host_cpu_name()})"
+    except Exception:  # noqa: BLE001 - a record field, never a reason to fail
+        return "native"
+
+
 def provenance() -> dict[str, Any]:
     """Describe the current process for the run record.
 
