@@ -51,7 +51,8 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
                      f"puts the still-water level bed + depth = {z_bed + ob.depth:g} m at or above the domain top "
                      f"{dom.max[2]:g} m", "raise domain.max z above the free surface or reduce the depth")
     layers = ob.depth / dx
-    if abs(layers - round(layers)) > 1e-6 * max(1.0, layers):
+    # (two bands: the fine band is whole layers of dx by construction and the coarse lattice is fitted below it)
+    if cfg.multi_resolution is None and abs(layers - round(layers)) > 1e-6 * max(1.0, layers):
         raise _error(cfg, "open_boundaries.inflow.depth",
                      f"{ob.depth:g} m is not a whole number of dx = {dx:g} m, so the inflow lattice would carry "
                      f"only {math.floor(layers + 1e-9)} layers = {math.floor(layers + 1e-9) * dx:g} m of depth",
@@ -85,7 +86,13 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
             raise _error(cfg, f"fluid[{k}].box.min", "is not a whole number of dx from (inflow.position, domain y "
                          "min, domain z min), so the fluid lattice would not continue the inflow lattice",
                          "align the block's lower corner on that lattice")
-    lb = buffer_planes(R, scene.skin, dx) * dx  # the inflow buffer length
+    coarse_band = None
+    if cfg.multi_resolution is not None:  # two lattices: the buffers hold both (solver.open_boundaries.CoarseBand)
+        from .scenes import channel_coarse_band
+
+        coarse_band = channel_coarse_band(cfg)
+    # the inflow buffer length: the longest of its lattices' (each the support plus skin plus a plane)
+    lb = max(buffer_planes(R, scene.skin, s) * s for s in (dx,) + (() if coarse_band is None else (coarse_band.spacing[0],)))
     if dom.min[0] > x_in - lb - dx or dom.max[0] < x_out + out_len + dx:
         raise _error(cfg, "domain", f"must hold the inflow buffer from x = {x_in - lb - dx:g} m and the outflow "
                      f"buffer to x = {x_out + out_len + dx:g} m (got x = [{dom.min[0]:g}, {dom.max[0]:g}] m)",
@@ -112,12 +119,9 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
                                            ob.relax_density, z_bed + ob.depth, cfg.physics.rho0, cfg.physics.c0,
                                            g_abs) for side in ob.lateral_sides)
     channel = OpenChannel(x_in, x_out, z_bed, ob.depth, y_lo, y_hi, RampedStream(U, ramp), out_len, damping,
-                          ob.outflow_mode, lateral)
-    # the outflow buffer's initial still-water lattice; the open channel boundary moves it into the buffer
-    n_out = int(math.ceil(out_len / dx - 1e-9))
+                          ob.outflow_mode, lateral, coarse_band)
     first = int(scene.fluid.id.max()) + 1 if scene.fluid.n else 0
-    outflow = hydrostatic_block(np.array([x_out, y_lo, z_bed]), np.array([x_out + n_out * dx, y_hi, z_bed + ob.depth]),
-                                dx, cfg.physics.rho0, cfg.physics.c0, g_abs, first_id=first)
+    outflow = outflow_fill(channel, dx, out_len, cfg.physics.rho0, cfg.physics.c0, g_abs, first)
     fluid = remove_behind_open_sheets(concatenate([scene.fluid, outflow]), scene.bodies)
     if scene.bodies is not None:  # the outflow fill, like the fluid blocks, keeps dx/2 from every element
         near = scene.bodies.distance_below(fluid.x, 0.5 * dx * (1.0 - 1e-6))
@@ -130,6 +134,34 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
     fields = {k: getattr(scene, k) for k in scene.__dataclass_fields__}
     fields.update(fluid=fluid, body_terms=body_terms, channel=channel)
     return OpenChannelScene(**fields)
+
+
+def outflow_fill(channel, dx, length, rho0, c0, g_abs, first_id) -> FluidParticles:
+    """The outflow buffer's initial still-water lattice over ``length`` [m] past the outlet (the open channel
+    boundary moves it into the buffer): the channel's lattice continued, in a two-band channel the fine band
+    at dx over the coarse lattice (each a whole number of its own spacings long)."""
+    ch, cb = channel, channel.coarse_band
+    lo = np.array([ch.x_out, ch.y_lo, ch.z_bed])
+    layers = []  # (lower corner, upper z, spacing) per lattice, bottom up
+    if cb is not None:
+        layers.append((lo, cb.z_interface, np.array(cb.spacing)))
+        lo = np.array([ch.x_out, ch.y_lo, cb.z_interface])
+    layers.append((lo, ch.z_surface, float(dx)))  # (a scalar spacing: the one-lattice fill exactly as before)
+    blocks = []
+    for corner, top, spacing in layers:
+        sx = float(np.atleast_1d(spacing)[0])
+        # the lattice of the channel (planes x_in + (k + 1/2) s_x) continued from the first plane at or past
+        # the outlet: the fill joins the fluid's last plane without a gap even where the channel is not a
+        # whole number of s_x long (a two-band channel's fine band)
+        planes = (ch.x_out - ch.x_in) / sx
+        k0 = math.ceil(planes - 0.5 - 1e-9)
+        x0 = ch.x_out if abs(planes - k0) < 1e-6 else ch.x_in + k0 * sx  # (a whole channel: exactly the outlet)
+        n = int(math.ceil((ch.x_out + length - x0) / sx - 1e-9))
+        blk = hydrostatic_block(np.array([x0, corner[1], corner[2]]), np.array([x0 + n * sx, ch.y_hi, top]), spacing,
+                                rho0, c0, g_abs, first_id=first_id, z_surface=ch.z_surface)
+        first_id += blk.n
+        blocks.append(blk)
+    return concatenate(blocks)
 
 
 def remove_behind_open_sheets(fluid: FluidParticles, elements) -> FluidParticles:

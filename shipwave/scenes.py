@@ -95,21 +95,50 @@ def build_scene(cfg) -> Scene:
     return scene
 
 
+def coarse_spacing(extent, ratio, dx):
+    """The coarse lattice's spacing per axis [m] over ``extent`` [m]: a whole number of layers of about
+    ``ratio`` x ``dx`` (at least one), so the lattice fills the extent with no gap at either end."""
+    extent = np.asarray(extent, dtype=float)
+    return extent / np.maximum(1, np.round(extent / (ratio * dx)))
+
+
+def channel_coarse_band(cfg):
+    """The coarse band of a two-band open channel (:class:`solver.open_boundaries.CoarseBand`): below the
+    interface the lattice from (inflow.position, domain y min, bed) of :func:`coarse_spacing` over the
+    channel's length, width and the depth under the interface, which the fluid blocks, the inflow buffer
+    and the outflow buffer's fill share."""
+    from solver.open_boundaries import CoarseBand
+
+    ob, dom, num, mr = cfg.open_boundaries, cfg.domain, cfg.numerics, cfg.multi_resolution
+    z_i = interface_level(cfg)
+    extent = (ob.outflow_position - ob.inflow_position, dom.max[1] - dom.min[1], z_i - dom.min[2])
+    return CoarseBand(z_i, tuple(float(s) for s in coarse_spacing(extent, mr.ratio, num.dx)))
+
+
+def interface_level(cfg) -> float:
+    """z [m] of the band interface: the still-water level minus ``band_depth`` rounded to whole fine layers."""
+    return cfg.still_water_level - int(round(cfg.multi_resolution.band_depth / cfg.numerics.dx)) * cfg.numerics.dx
+
+
 def two_band_fluid(cfg, g_abs, first_id=0):
     """The fluid blocks of a ``multi_resolution:`` scene as two lattices (the seed's section V.B): fine
     particles at dx from the interface ``z_i`` = still-water level minus a whole number of fine layers
     (``band_depth`` rounded) up to the level, coarse particles below at about ``ratio`` x dx -- per axis
-    a whole number of layers across the block, so the lattice fills it with no gap at the walls or the
-    interface (the interface gap is (dx + dz_coarse)/2, each lattice's half spacing).  Hydrostatic
-    state below the level, each particle's mass rho x its own cell volume.  Returns
-    ``(FluidParticles, record)`` with the particles per band and the spacings for run.json."""
+    a whole number of layers across the block (:func:`coarse_spacing`; in an open channel across the
+    channel, :func:`channel_coarse_band`, so the blocks continue the inflow buffer's lattice), so the lattice
+    fills it with no gap at the walls or the interface (the interface gap is (dx + dz_coarse)/2, each
+    lattice's half spacing).  Hydrostatic state below the level, each particle's mass rho x its own cell
+    volume.  Returns ``(FluidParticles, record)`` with the particles per band and the spacings for run.json."""
+    from .config import SceneError
+
     num, phys, mr = cfg.numerics, cfg.physics, cfg.multi_resolution
     dx = num.dx
     level = cfg.still_water_level
     n_fine = int(round(mr.band_depth / dx))
-    z_i = level - n_fine * dx
+    z_i = interface_level(cfg)
+    channel = channel_coarse_band(cfg) if cfg.open_boundaries is not None else None
     blocks, first, n_f, n_c, spacings = [], first_id, 0, 0, []
-    for b in cfg.fluid:
+    for k, b in enumerate(cfg.fluid):
         lo, hi = np.array(b.min, dtype=float), np.array(b.max, dtype=float)
         if hi[2] > z_i:  # the fine band
             flo = lo.copy()
@@ -122,7 +151,19 @@ def two_band_fluid(cfg, g_abs, first_id=0):
             chi = hi.copy()
             chi[2] = min(hi[2], z_i)
             size = chi - lo
-            spacing = size / np.maximum(1, np.round(size / (mr.ratio * dx)))
+            if channel is None:
+                spacing = coarse_spacing(size, mr.ratio, dx)
+            else:
+                spacing = np.array(channel.spacing)
+                origin = np.array([cfg.open_boundaries.inflow_position, cfg.domain.min[1], cfg.domain.min[2]])
+                layers = np.concatenate(((lo - origin) / spacing, size / spacing))
+                if np.abs(layers - np.round(layers)).max() > 1e-6:
+                    raise SceneError(str(cfg.source), f"the coarse part of the block (below the band interface "
+                                     f"z = {z_i:g} m) is not a whole number of the channel's coarse spacings "
+                                     f"{np.round(spacing, 12).tolist()} m from (inflow.position, domain y min, bed), so "
+                                     "it would not continue the inflow buffer's coarse lattice",
+                                     "fill the channel with one block from the inlet to the outlet across its "
+                                     "whole width (the coarse spacing is fitted to it)", key=f"fluid[{k}].box")
             blk = hydrostatic_block(lo, chi, spacing, phys.rho0, phys.c0, g_abs, first_id=first, z_surface=level)
             blocks.append(blk)
             first += blk.n

@@ -91,12 +91,6 @@ def _multi_resolution_problems(d: dict) -> list[Problem]:
     from .model import still_water_level
 
     key = ("multi_resolution",)
-    if d["bodies"]:
-        return [Problem(key, "is not available with bodies yet (the surface-element wall terms across the "
-                        "band interface are not built)", "remove multi_resolution:, or the bodies")]
-    if d["open_boundaries"] is not None:
-        return [Problem(key, "is not available with open_boundaries yet (the inflow buffer feeding both "
-                        "lattices is not built)", "remove multi_resolution:, or run a closed scene")]
     level = still_water_level(d)
     if level is None:
         return [Problem(key, "needs still water: one common top of the fluid blocks and gravity along -z "

@@ -399,8 +399,10 @@ properties:
       from band_depth below the still-water level up to it, coarse particles at ratio x dx below,
       h = h_over_dx x dx in both.  The band holds a whole number of fine layers (band_depth rounded
       to it) and must be at least one kernel support (3h) thick; the coarse lattice fills the rest of
-      each block exactly (its spacing per axis adjusted to a whole number of layers).  Needs still
-      water (one common top of the fluid blocks); not available yet with bodies or open_boundaries.
+      each block exactly (its spacing per axis adjusted to a whole number of layers; in an open channel
+      to the channel's length, width and the depth under the band, which the inflow buffer feeds and the
+      outflow buffer removes lattice by lattice).  Needs still water (one common top of the fluid
+      blocks, or an open channel's inflow depth).
       Optional; default null (one resolution).
     x-fix: "give {band_depth: METRES, ratio: 1.5}, or null for one resolution"
     examples: [{band_depth: 0.1, ratio: 1.5}]

@@ -3,7 +3,7 @@
 The two lattices themselves are laid out by the scene builder (``shipwave.scenes.two_band_fluid``);
 the equations are unchanged (V = m/ρ enters every sum, one h, one Δt).
 """
-from .bands import TwoBandDiagnostics, count_bands
+from .bands import TwoBandDiagnostics, body_interior, count_bands, imposed_sources
 from .free_surface import LAMBDA_SURFACE, SurfaceIndicator
 
-__all__ = ["TwoBandDiagnostics", "count_bands", "LAMBDA_SURFACE", "SurfaceIndicator"]
+__all__ = ["TwoBandDiagnostics", "count_bands", "body_interior", "imposed_sources", "LAMBDA_SURFACE", "SurfaceIndicator"]

@@ -13,7 +13,11 @@ geometric mean of the heaviest fine and the lightest coarse particle of the init
 **Diagnostics columns** (:meth:`TwoBandDiagnostics.measure`, on the current state): ``n_fine``,
 ``n_coarse`` and ``n_coarse_near_surface``, the coarse particles within ``2 h`` of the free surface
 (:mod:`.free_surface`: surface particles by the renormalisation matrix's smallest eigenvalue,
-:math:`\lambda_i < 0.75`) -- the band must keep the surface fine, so it should stay 0.
+:math:`\lambda_i < 0.75`) -- the band must keep the surface fine, so it should stay 0.  Neighbours that are
+not fluid take part in that sum so that they do not look like a surface: an open channel's buffer rows,
+and inside each closed body a lattice of the fine spacing within one support of its surface (a body is a
+hole in the fluid, which λ alone cannot tell from a free surface; the lattice is built once, the
+bodies being fixed).
 
 **Pair evaluations per band** (:meth:`TwoBandDiagnostics.record`, run.json): after every evaluation of the
 right-hand side each band's pairs -- the sum over the band's particles of the pairs within the support,
@@ -57,6 +61,7 @@ class TwoBandDiagnostics(Boundary):
         self.band_pair_evaluations = {"fine": 0, "coarse": 0}
         self._rhs = None
         self._seen = 0  # the right-hand side's pairs_evaluated when its last evaluation was counted
+        self._body_fill = None  # (x, V) of the lattice inside the bodies, built at the first measure
 
     def coarse(self, m: np.ndarray) -> np.ndarray:
         """Which of the masses ``m`` [kg] are coarse particles."""
@@ -87,7 +92,10 @@ class TwoBandDiagnostics(Boundary):
         f = sim.layout.gather(sim.fluid)
         values = np.zeros(3)
         if f is not None:
-            values[:] = count_bands(f.x, f.m / f.rho, self.coarse(f.m), s.kernel, s.h, s.walls)
+            if self._body_fill is None:
+                self._body_fill = body_interior(s.bodies, s.dx, s.kernel.support * s.h)
+            values[:] = count_bands(f.x, f.m / f.rho, self.coarse(f.m), s.kernel, s.h, s.walls,
+                                    join_sources(imposed_sources(sim), self._body_fill))
         values = sim.layout.sum(values)  # the gathering process's values on every process (the others add 0)
         return dict(zip(self.columns, (int(round(v)) for v in values)))
 
@@ -102,9 +110,51 @@ class TwoBandDiagnostics(Boundary):
                 "pair_evaluations_run_total": run, "pair_evaluations_mean_per_rhs_evaluation": mean}
 
 
-def count_bands(x, V, coarse, kernel, h, walls=None):
+def imposed_sources(sim):
+    """``(x, V)`` of the run's imposed rows that are the fluid's neighbours without being fluid (an open
+    channel's buffers, the same on every process), or None."""
+    xs, Vs = [], []
+    for b in sim.boundaries:
+        state = getattr(b, "open", None)
+        if state is not None and hasattr(state, "imposed_state"):
+            x, _, rho, m = state.imposed_state()
+            xs.append(x)
+            Vs.append(m / rho)
+    return (np.concatenate(xs), np.concatenate(Vs)) if xs else None
+
+
+def body_interior(bodies, spacing, reach):
+    """``(x, V)`` of a lattice of ``spacing`` [m] (volume spacing³ each) filling the closed ``bodies``
+    (:class:`~solver.boundaries.SurfaceElements`, or None) within ``reach`` [m] of their surface: what a
+    particle next to a body sees in place of the fluid there, so that λ does not take the body for a
+    free surface."""
+    from ..particles import lattice_block
+
+    xs = []
+    if bodies is not None:
+        for b, closed in enumerate(bodies.closed):
+            c = bodies.centroid[bodies.body == b]
+            if not closed or c.size == 0:
+                continue
+            grid = lattice_block(c.min(axis=0) - spacing, c.max(axis=0) + spacing, spacing)
+            inside = bodies.winding_number(grid) > 0.5
+            xs.append(grid[inside & bodies.distance_below(grid, reach)])
+    x = np.concatenate(xs) if xs else np.zeros((0, 3))
+    return x, np.full(x.shape[0], float(spacing) ** 3)
+
+
+def join_sources(*sources):
+    """The ``(x, V)`` pairs that are not None, joined (None if there are none or all are empty)."""
+    given = [s for s in sources if s is not None and len(s[0])]
+    if not given:
+        return None
+    return np.concatenate([s[0] for s in given]), np.concatenate([s[1] for s in given])
+
+
+def count_bands(x, V, coarse, kernel, h, walls=None, sources=None):
     """``(n_fine, n_coarse, n_coarse_near_surface)`` of a state: positions ``x`` [m], volumes ``V`` [m³],
-    the coarse particles' mask; the scene's kernel, smoothing length [m] and walls."""
+    the coarse particles' mask; the scene's kernel, smoothing length [m] and walls; ``sources``: ``(x, V)``
+    of neighbours that are not fluid (:func:`imposed_sources`)."""
     coarse = np.asarray(coarse, dtype=bool)
     near = 0
     if coarse.any():
@@ -113,8 +163,9 @@ def count_bands(x, V, coarse, kernel, h, walls=None):
         # above the highest coarse particle: the fine band above that is skipped (half the work or more
         # while the band holds)
         where = x[:, 2] <= x[coarse, 2].max() + d
-        near = int(SurfaceIndicator(x, V, kernel, h, walls, where=where).within(d, coarse).sum())
+        indicator = SurfaceIndicator(x, V, kernel, h, walls, where=where, sources=sources)
+        near = int(indicator.within(d, coarse).sum())
     return int((~coarse).sum()), int(coarse.sum()), near
 
 
-__all__ = ["TwoBandDiagnostics", "count_bands", "NEAR_SURFACE_H"]
+__all__ = ["TwoBandDiagnostics", "count_bands", "body_interior", "imposed_sources", "NEAR_SURFACE_H"]

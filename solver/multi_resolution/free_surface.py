@@ -108,9 +108,11 @@ class SurfaceIndicator:
     walls : the scene's :class:`~solver.boundaries.MirrorWalls` (their planes give the images), or None.
     where : boolean mask of the particles whose λ_i is wanted (default all; the others get NaN and
         are no surface particles): every particle the later :meth:`within` tests or looks at.
+    sources : ``(x, V)`` of further neighbours that are not tested themselves, or None: an open channel's
+        buffer rows, without which the fluid at the inlet and the outlet would look like a free surface.
     """
 
-    def __init__(self, x, V, kernel, h, walls=None, where=None):
+    def __init__(self, x, V, kernel, h, walls=None, where=None, sources=None):
         from ..boundaries import MirrorWalls
 
         self.n = n = x.shape[0]
@@ -118,6 +120,9 @@ class SurfaceIndicator:
         radius = kernel.support * self.h
         self._eigenvalues, self._near = _loops(kernel)
         xs, Vs = np.ascontiguousarray(x, dtype=np.float64), np.asarray(V, dtype=np.float64)
+        if sources is not None and len(sources[0]):  # rows from n on: neighbours only (as the images)
+            xs = np.concatenate((xs, np.asarray(sources[0], dtype=np.float64).reshape(-1, 3)))
+            Vs = np.concatenate((Vs, np.asarray(sources[1], dtype=np.float64)))
         if walls is not None and n:
             images = MirrorWalls(walls.planes, (0.0, 0.0, 0.0))
             images.select(xs, radius)

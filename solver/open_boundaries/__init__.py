@@ -8,8 +8,8 @@ channel use this package: :class:`OpenChannelScene` adds an
 :class:`OpenChannelBoundary` to its boundaries (imposed buffer rows, count changes, damping,
 diagnostics); closed scenes carry none of it.
 """
-from .buffers import InflowBuffer, OutflowBuffer, buffer_planes, hydrostatic_density
-from .channel import OpenBoundaries, OpenChannel, lattice_coordinates
+from .buffers import InflowBuffer, InletLattice, OutflowBuffer, buffer_planes, hydrostatic_density
+from .channel import CoarseBand, OpenBoundaries, OpenChannel, lattice_coordinates
 from .counts import GrowingArrays, IdAllocator, apply_count_changes
 from .damping import DampingZone, LateralDampingZone
 from .outflow import MODES as OUTFLOW_MODES, FreeOutflow, HydrostaticOutflow, make_outflow
@@ -17,7 +17,7 @@ from .boundary import BUFFER, OpenChannelBoundary
 from .scene import OpenChannelScene
 from .stream import RampedStream
 
-__all__ = ["InflowBuffer", "OutflowBuffer", "buffer_planes", "hydrostatic_density", "OpenBoundaries", "OpenChannel",
+__all__ = ["InflowBuffer", "InletLattice", "OutflowBuffer", "CoarseBand", "buffer_planes", "hydrostatic_density", "OpenBoundaries", "OpenChannel",
            "lattice_coordinates", "GrowingArrays", "IdAllocator", "apply_count_changes", "DampingZone",
            "LateralDampingZone", "OUTFLOW_MODES", "FreeOutflow", "HydrostaticOutflow", "make_outflow",
            "OpenChannelBoundary", "OpenChannelScene", "BUFFER", "RampedStream"]

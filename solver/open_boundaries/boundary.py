@@ -166,8 +166,13 @@ class OpenChannelBoundary(Boundary):
         """Open-boundary totals for run.json and reports (collective)."""
         o, _ = self.totals()
         return {**o.totals, "mass_in": o.mass_in, "mass_out": o.mass_out, "n_inflow_buffer": o.inflow.n,
-                "n_outflow_buffer": o.outflow.n, "inflow_planes": self.open.n_planes,
+                "n_outflow_buffer": o.outflow.n, "inflow_planes": _one_or_all(self.open.n_planes),
                 "outflow_mode": o.outflow.mode}
+
+
+def _one_or_all(values):
+    """A list of one value per inlet lattice as that value when there is one lattice (run.json's form)."""
+    return values[0] if len(values) == 1 else list(values)
 
 
 __all__ = ["OpenChannelBoundary", "BUFFER"]

@@ -15,9 +15,10 @@ with the renormalised density gradient of that field,
 the fluid next to a buffer stays hydrostatically neutral (Antuono et al. 2010, 2012).
 
 * **Inflow** :math:`x\in[x_{in}-L_b,x_{in}]`: lattice planes of spacing dx on the fluid's
-  (y, z) lattice.  A particle past :math:`x_{in}` becomes fluid (current position,
+  (y, z) lattice (in a two-band channel two lattices, the fine band's above the interface and the
+  coarse one's below, each with its own plane spacing).  A particle past :math:`x_{in}` becomes fluid (current position,
   :math:`U_\infty(t)`, its density and mass).  When the upstream-most plane has
-  advanced by dx a new plane is created exactly dx behind it, so the lattice stays
+  advanced by its spacing a new plane is created exactly one spacing behind it, so the lattice stays
   perfect and no mass drifts (AQUAgpusph's layer trigger).
 * **Outflow** :math:`x\in[x_{out},x_{out}+L_b]`: a fluid particle past
   :math:`x_{out}` becomes an outflow particle (its position and mass; imposed
@@ -64,58 +65,104 @@ class ImposedParticles:
         return c
 
 
-class InflowBuffer(ImposedParticles):
-    """Lattice particles upstream of the inlet plane ``x_in`` [m].
+class InletLattice:
+    """One lattice of the inlet section (a two-band channel has two: the fine band and the coarse one below).
 
     Parameters
     ----------
-    x_in : inlet plane [m]; the fluid lattice's first plane is at x_in + dx/2.
-    n_planes : planes kept upstream (>= (R + skin)/dx + 1 so the inlet fluid has full support).
-    dx : lattice spacing [m].
-    y_points, z_points : the fluid lattice's y and z coordinates in the inlet section [m]
-        (z only below the still-water level).
+    spacing : (s_x, s_y, s_z) [m]; s_x is the spacing of the planes, s_x s_y s_z a particle's volume at the
+        hydrostatic state (the fluid lattice's cell).
+    y_points, z_points : the lattice's y and z coordinates in the inlet section [m] (z only below the
+        still-water level).
+    n_planes : planes kept upstream (:func:`buffer_planes` of s_x: the inlet fluid has full support).
+    """
+
+    def __init__(self, spacing, y_points, z_points, n_planes):
+        self.spacing = tuple(float(s) for s in np.broadcast_to(np.asarray(spacing, float), (3,)))
+        gy, gz = np.meshgrid(np.asarray(y_points, float), np.asarray(z_points, float), indexing="ij")
+        self.section = np.column_stack((gy.ravel(), gz.ravel()))
+        self.n_planes = int(n_planes)
+
+    @property
+    def dx(self) -> float:
+        """The spacing of the planes along the stream, s_x [m]."""
+        return self.spacing[0]
+
+    @property
+    def cell_volume(self) -> float:
+        return self.spacing[0] * self.spacing[1] * self.spacing[2]
+
+    @property
+    def plane_size(self) -> int:
+        return self.section.shape[0]
+
+    @property
+    def length(self) -> float:
+        """The buffer length this lattice fills upstream of the inlet, n_planes s_x [m]."""
+        return self.n_planes * self.dx
+
+
+class InflowBuffer(ImposedParticles):
+    """Lattice particles upstream of the inlet plane ``x_in`` [m], one or more lattices of the section
+    (:class:`InletLattice`), each continued plane by plane at its own spacing, so each feeds the fluid
+    at its own rate U / s_x with the same mass flux per unit area.
+
+    Parameters
+    ----------
+    x_in : inlet plane [m]; each lattice's first fluid plane is at x_in + s_x/2.
+    lattices : the section's lattices.
     z_surface : still-water level [m]; rho0, c0, g_abs: EOS and |g| for the hydrostatic state.
+    ids : the run's id allocator.
     """
 
     CHECKPOINT_STATE = ("xi", "rho", "m", "id", "xi_up")  # the mutable state (solver.checkpoint)
 
-    def __init__(self, x_in, n_planes, dx, y_points, z_points, z_surface, rho0, c0, g_abs, ids):
+    def __init__(self, x_in, lattices, z_surface, rho0, c0, g_abs, ids):
         super().__init__()
         self.x_in = float(x_in)
-        self.dx = float(dx)
-        self.n_planes = int(n_planes)
-        gy, gz = np.meshgrid(np.asarray(y_points, float), np.asarray(z_points, float), indexing="ij")
-        self._section = np.column_stack((gy.ravel(), gz.ravel()))
-        rho = hydrostatic_density(self._section[:, 1], z_surface, rho0, c0, g_abs)
-        self._plane_rho = rho
-        self._plane_m = rho * self.dx**3  # each particle's volume is exactly dx^3 at the hydrostatic state
-        #: position of the first (upstream-most) plane at S = 0; a plane is created when the
-        #: upstream-most one has moved one spacing past it
-        self.x_first = self.x_in - (self.n_planes - 0.5) * self.dx
-        self.xi_up = self.x_in + 0.5 * self.dx  # before any plane: one spacing downstream of the last
-        for _ in range(self.n_planes):
-            self._add_plane(self.xi_up - self.dx, ids)
+        self.lattices = tuple(lattices)
+        self._plane_rho = [hydrostatic_density(lat.section[:, 1], z_surface, rho0, c0, g_abs) for lat in self.lattices]
+        # each particle's volume is exactly its lattice's cell at the hydrostatic state
+        self._plane_m = [rho * lat.cell_volume for rho, lat in zip(self._plane_rho, self.lattices)]
+        #: per lattice, the position of its first (upstream-most) plane at S = 0; a plane is created when
+        #: the upstream-most one has moved one spacing past it
+        self.x_first = [self.x_in - (lat.n_planes - 0.5) * lat.dx for lat in self.lattices]
+        # per lattice, the upstream-most plane's reference x; before any plane: one spacing downstream of the last
+        self.xi_up = [self.x_in + 0.5 * lat.dx for lat in self.lattices]
+        for k, lat in enumerate(self.lattices):
+            for _ in range(lat.n_planes):
+                self._add_plane(k, self.xi_up[k] - lat.dx, ids)
+
+    @classmethod
+    def single(cls, x_in, n_planes, dx, y_points, z_points, z_surface, rho0, c0, g_abs, ids):
+        """The buffer of a one-resolution channel: one cubic lattice of spacing ``dx`` [m]."""
+        return cls(x_in, [InletLattice(dx, y_points, z_points, n_planes)], z_surface, rho0, c0, g_abs, ids)
 
     @property
-    def plane_size(self) -> int:
-        return self._section.shape[0]
+    def length(self) -> float:
+        """The buffer length upstream of the inlet, the longest of its lattices' [m]."""
+        return max(lat.length for lat in self.lattices)
 
-    @property
-    def plane_mass(self) -> float:
-        return float(self._plane_m.sum())
+    def plane_mass(self, k: int = 0) -> float:
+        """The mass of one plane of lattice ``k`` [kg]."""
+        return float(self._plane_m[k].sum())
 
-    def _add_plane(self, xi_x, ids) -> None:
-        k = self.plane_size
-        xi = np.column_stack((np.full(k, xi_x), self._section))
-        self.append(xi, self._plane_rho.copy(), self._plane_m.copy(), ids.take(k))
-        self.xi_up = xi_x
+    def _add_plane(self, k, xi_x, ids) -> None:
+        lat = self.lattices[k]
+        xi = np.column_stack((np.full(lat.plane_size, xi_x), lat.section))
+        self.append(xi, self._plane_rho[k].copy(), self._plane_m[k].copy(), ids.take(lat.plane_size))
+        self.xi_up[k] = xi_x
 
     def create(self, S: float, ids) -> int:
-        """New planes upstream while the upstream-most plane is >= one spacing past ``x_first``; returns the count."""
+        """New planes upstream, lattice by lattice, while a lattice's upstream-most plane is >= one of its
+        spacings past its ``x_first``; returns the count of particles created."""
         n0 = self.n
-        # the small tolerance keeps a plane that is exactly one spacing past from waiting a step
-        while self.xi_up + S - self.dx >= self.x_first - 1e-9 * self.dx:
-            self._add_plane(self.xi_up - self.dx, ids)
+        # (a checkpoint of a one-lattice buffer before there were lattices holds one number)
+        self.xi_up = [float(v) for v in np.atleast_1d(self.xi_up)]
+        for k, lat in enumerate(self.lattices):
+            # the small tolerance keeps a plane that is exactly one spacing past from waiting a step
+            while self.xi_up[k] + S - lat.dx >= self.x_first[k] - 1e-9 * lat.dx:
+                self._add_plane(k, self.xi_up[k] - lat.dx, ids)
         return self.n - n0
 
     def take_crossed(self, S: float, U: float) -> FluidParticles:

@@ -10,11 +10,21 @@ import numpy as np
 
 from ..layout import SingleProcess
 from ..particles import pack, unpack
-from .buffers import InflowBuffer, buffer_planes
+from .buffers import InflowBuffer, InletLattice, buffer_planes
 from .counts import IdAllocator, apply_count_changes, take_rows
 from .damping import DampingZone
 from .outflow import MODES, make_outflow
 from .stream import RampedStream
+
+
+@dataclass(frozen=True)
+class CoarseBand:
+    """The coarse lattice of a two-band channel (``multi_resolution:``): below ``z_interface`` [m] the
+    particles sit at ``spacing`` = (s_x, s_y, s_z) [m] instead of dx, on the lattice from
+    (x_in, y_lo, z_bed); above it the fine band at dx reaches the still-water level."""
+
+    z_interface: float
+    spacing: tuple
 
 
 @dataclass(frozen=True)
@@ -30,6 +40,7 @@ class OpenChannel:
     outflow_mode : ``"hydrostatic"`` (the still-water state of the inflow depth, moving with U) or
         ``"free"`` (the crossing fluid's state extrapolated through mirrored nodes); :mod:`.outflow`.
     lateral_damping : :class:`~.damping.LateralDampingZone` strips along the side walls (may be empty).
+    coarse_band : :class:`CoarseBand` of a two-band channel, or None (one lattice of spacing dx).
     """
 
     x_in: float
@@ -43,6 +54,7 @@ class OpenChannel:
     damping: DampingZone = None
     outflow_mode: str = "hydrostatic"
     lateral_damping: tuple = ()
+    coarse_band: CoarseBand = None
 
     def __post_init__(self):
         if self.outflow_mode not in MODES:
@@ -55,6 +67,26 @@ class OpenChannel:
     @property
     def z_surface(self) -> float:
         return self.z_bed + self.depth
+
+    def inlet_lattices(self, dx, radius, skin) -> list:
+        """The inflow buffer's lattices (:class:`~.buffers.InletLattice`): the section at dx, or in a
+        two-band channel the fine band at dx above the interface and the coarse lattice below; each
+        keeps the planes its own spacing needs for the inlet fluid's support ``radius`` + ``skin`` [m]."""
+        y = lattice_coordinates(self.y_lo, self.y_hi, dx)
+        cb = self.coarse_band
+        z_fine_lo = self.z_bed if cb is None else cb.z_interface
+        lattices = [InletLattice(dx, y, lattice_coordinates(z_fine_lo, self.z_surface, dx),
+                                 buffer_planes(radius, skin, dx))]
+        if cb is not None:
+            sx, sy, sz = cb.spacing
+            lattices.append(InletLattice(cb.spacing, lattice_coordinates(self.y_lo, self.y_hi, sy),
+                                         lattice_coordinates(self.z_bed, cb.z_interface, sz),
+                                         buffer_planes(radius, skin, sx)))
+        for lat in lattices:
+            if lat.plane_size == 0:
+                raise ValueError(f"the inlet section (width {self.y_hi - self.y_lo:g} m, depth {self.depth:g} m) "
+                                 f"holds no lattice point at spacing {lat.spacing} m")
+        return lattices
 
 
 def lattice_coordinates(lo, hi, dx):
@@ -91,14 +123,10 @@ class OpenBoundaries:
         self.rho0, self.c0, self.g_abs = float(rho0), float(c0), float(g_abs)
         self.ids = IdAllocator(first_id, id_stride)
         ch = channel
-        self.n_planes = buffer_planes(radius, skin, dx)
-        self.length = self.n_planes * self.dx  # inflow buffer length L_b [m]
-        y = lattice_coordinates(ch.y_lo, ch.y_hi, dx)
-        z = lattice_coordinates(ch.z_bed, ch.z_surface, dx)
-        if y.size == 0 or z.size == 0:
-            raise ValueError(f"the inlet section (width {ch.y_hi - ch.y_lo:g} m, depth {ch.depth:g} m) holds no "
-                             f"lattice point at dx = {dx:g} m")
-        self.inflow = InflowBuffer(ch.x_in, self.n_planes, dx, y, z, ch.z_surface, rho0, c0, g_abs, self.ids)
+        self.inflow = InflowBuffer(ch.x_in, ch.inlet_lattices(dx, radius, skin), ch.z_surface, rho0, c0, g_abs,
+                                   self.ids)
+        self.n_planes = [lat.n_planes for lat in self.inflow.lattices]
+        self.length = self.inflow.length  # inflow buffer length L_b [m]
         out_len = ch.outflow_length if ch.outflow_length is not None else radius + skin + dx
         gravity = (0.0, 0.0, -self.g_abs) if gravity is None else gravity
         if ch.outflow_mode == "free" and (kernel is None or h is None):
@@ -240,4 +268,4 @@ class ReducedOpenState:
         self.totals, self.mass_in, self.mass_out = totals, mass_in, mass_out
 
 
-__all__ = ["OpenChannel", "OpenBoundaries", "DampingZone", "RampedStream", "take_rows"]
+__all__ = ["OpenChannel", "CoarseBand", "OpenBoundaries", "DampingZone", "RampedStream", "take_rows"]

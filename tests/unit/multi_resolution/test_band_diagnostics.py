@@ -206,3 +206,19 @@ def test_a_restarted_run_continues_the_counts(tmp_path):
     assert b["pair_evaluations_run_total"] == a["pair_evaluations_run_total"]
     assert a["pair_evaluations_run_total"]["coarse"] > 0
     assert (out / "diagnostics.csv").read_bytes() == (ref / "diagnostics.csv").read_bytes()
+
+
+def test_a_body_is_filled_for_the_surface_indicator():
+    """The lattice inside a closed body: every point inside, within one support of the surface, at the
+    given spacing (a 0.1 m cube at 0.02 m: the 5^3 = 125 cell centres, all within 3h = 0.08 m of a face)."""
+    from solver.boundaries import SurfaceElements
+    from solver.multi_resolution import body_interior
+
+    cube = SurfaceElements.box(np.array([0.1, 0.1, 0.06]), np.array([0.2, 0.2, 0.16]), 0.02)
+    x, V = body_interior(cube, 0.02, 0.08)
+    assert x.shape == (125, 3)
+    assert np.all((x > [0.1, 0.1, 0.06]) & (x < [0.2, 0.2, 0.16]))
+    np.testing.assert_allclose(V, 0.02**3)
+    x_near, _ = body_interior(cube, 0.02, 0.025)  # only the points within 0.025 m of a face: not the 27 inner
+    assert x_near.shape[0] == 125 - 27
+    assert body_interior(None, 0.02, 0.08)[0].shape == (0, 3)

@@ -69,8 +69,59 @@ def test_bad_settings_are_refused_with_the_key(over, key, text):
     assert key in str(err.value) and text in str(err.value) and "Fix:" in str(err.value)
 
 
-def test_refused_with_bodies_and_open_boundaries():
-    with pytest.raises(SceneError, match="not available with bodies"):
-        load_scene(CASES / "hydrostatic_box.yaml", overrides={"multi_resolution": {"band_depth": 0.1}})
-    with pytest.raises(SceneError, match="not available with open_boundaries"):
-        load_scene(CASES / "open_channel_ci.yaml", overrides={"multi_resolution": {"band_depth": 0.05}})
+def _channel(scene_file="open_channel_ci.yaml", **over):
+    return load_scene(CASES / scene_file, overrides={"multi_resolution": {"band_depth": 0.04, "ratio": 1.5}, **over})
+
+
+def _planes(x):
+    return np.unique(np.round(x, 9))
+
+
+def test_open_channel_lattices_continue_through_both_buffers():
+    """The two-band channel: the fluid, the inflow buffer and the outflow buffer's fill lie on one fine and
+    one coarse lattice each (planes x_in + (k + 1/2) s_x), the inflow holds both at their own spacings, and
+    every particle keeps its lattice's cell volume."""
+    cfg = _channel()
+    scene = build_scene(cfg)
+    ch, dx = scene.channel, cfg.numerics.dx
+    cb = ch.coarse_band
+    assert cb.z_interface == pytest.approx(0.06) and cb.spacing == pytest.approx((0.015, 0.015, 0.015))
+    f = scene.fluid
+    fine = f.x[:, 2] > cb.z_interface
+    for sel, s in ((fine, dx), (~fine, cb.spacing[0])):
+        k = (f.x[sel, 0] - ch.x_in) / s - 0.5
+        np.testing.assert_allclose(k, np.round(k), atol=1e-9)  # one lattice from the inlet through the outflow fill
+        np.testing.assert_allclose(np.diff(_planes(f.x[sel, 0])), s, rtol=1e-9)  # no missing plane anywhere
+    np.testing.assert_allclose((f.m / f.rho)[fine], dx**3, rtol=1e-12)
+    np.testing.assert_allclose((f.m / f.rho)[~fine], np.prod(cb.spacing), rtol=1e-12)
+    o = scene.open_state()
+    lat_f, lat_c = o.inflow.lattices
+    assert lat_f.spacing == (dx, dx, dx) and lat_c.spacing == cb.spacing
+    z = o.inflow.xi[:, 2]
+    assert set(_planes(z[z > cb.z_interface])) == set(_planes(f.x[fine, 2]))  # the fluid's fine layers
+    assert set(_planes(z[z < cb.z_interface])) == set(_planes(f.x[~fine, 2]))  # and coarse layers
+    for k, lat in enumerate((lat_f, lat_c)):
+        xs = o.inflow.xi[(z > cb.z_interface) if k == 0 else (z < cb.z_interface), 0]
+        assert xs.max() == pytest.approx(ch.x_in - lat.dx / 2)  # the plane before the fluid's first one
+        np.testing.assert_allclose(np.diff(_planes(xs)), lat.dx, rtol=1e-9)
+        assert ch.x_in - xs.min() >= scene.support_radius + scene.skin  # the inlet fluid's full support
+
+
+def test_fine_band_not_a_whole_number_of_dx_long_joins_the_outflow_fill():
+    """A channel 0.245 m long (24.5 fine dx, 16.3 coarse spacings): the coarse lattice is fitted to the length,
+    the fine one runs on from the inlet and the outflow fill continues it without a gap."""
+    cfg = _channel(**{"open_boundaries.outflow.position": 0.245, "fluid.0.box.max": [0.245, 0.03, 0.1]})
+    scene = build_scene(cfg)
+    f, dx, ch = scene.fluid, cfg.numerics.dx, scene.channel
+    fine = f.x[:, 2] > ch.coarse_band.z_interface
+    np.testing.assert_allclose(np.diff(_planes(f.x[fine, 0])), dx, rtol=1e-9)
+    assert (0.245 / 16) == pytest.approx(ch.coarse_band.spacing[0])
+
+
+def test_a_coarse_block_off_the_channel_lattice_is_refused():
+    blocks = [{"box": {"min": [0.0, 0.0, 0.0], "max": [0.13, 0.03, 0.1]}},
+              {"box": {"min": [0.13, 0.0, 0.0], "max": [0.24, 0.03, 0.1]}}]
+    with pytest.raises(SceneError) as err:
+        build_scene(_channel(fluid=blocks))
+    msg = str(err.value)
+    assert "fluid[0].box" in msg and "coarse spacings" in msg and "Fix:" in msg

@@ -30,7 +30,7 @@ def test_fluid_mass_changes_only_by_the_fluxes(run):
     last = sim.history[-1]
     assert last["mass"] == pytest.approx(m0 + last["mass_in"] - last["mass_out"], rel=1e-13)
     # the inflow lattice: what entered is whole planes (no mass drift)
-    planes = o.mass_in / o.inflow.plane_mass
+    planes = o.mass_in / o.inflow.plane_mass()
     assert planes == pytest.approx(round(planes), abs=1e-6)
     # and the stream moved about that many spacings (within the one-plane creation slack)
     assert abs(planes - o.displacement(sim.time) / scene.dx) <= 1.0 + 1e-9
