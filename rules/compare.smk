@@ -25,9 +25,11 @@ rule reference:
         scene=scene_file,
     output:
         michell="results/{case}/{scale}/reference/michell.nc",
+    params:
+        sets=run_sets,  # the run's overrides: the scene loads as the run's
     log:
         "results/{case}/{scale}/logs/reference.log",
     conda:
         "envs/shipwave.yaml"
     shell:
-        "shipwave reference --scene {input.scene} --scene-scale {wildcards.scale} --out {output.michell} > {log} 2>&1"
+        "shipwave reference --scene {input.scene} --scene-scale {wildcards.scale} {params.sets} --out {output.michell} > {log} 2>&1"

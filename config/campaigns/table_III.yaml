@@ -6,8 +6,8 @@
 # the seed's columns beside ours at the scale run, with our error and wall time) -> report.
 # Scale 8 (dx/L = 0.02, D/dx = 3.15) is the coarsest at which both domains are whole numbers of dx:
 # Test4 35 k particles (~10-20 min on 2 cores), Test5 133 k (~2 h; see the headers of config/cases/test4.yaml,
-# test5.yaml for the finer scales).  Test6/Test7 need the two-band layer with a body and open
-# boundaries: not run.
+# test5.yaml for the finer scales).  Test6 (two bands: a fine band of 4 layers at 0.0133 over Test4's 0.02)
+# 48 k particles before the hull; Test7 is a cluster case, not run here.
 solver: {threads: 2}
 cases:
   test4:
@@ -27,11 +27,17 @@ cases:
       pattern: {kind: wave-pattern, fn: 0.328}
       resistance: {kind: resistance, fn: 0.328}
   test6:
-    enabled: false
-    pending_reason: "needs the two-band layer with a body and open boundaries (refused today: still water only)"
-    scene: config/cases/test4.yaml
+    scene: config/cases/test6.yaml
+    scales: [8]
+    # the band must hold one kernel support (4 fine layers of 0.0133) at this scale; the seed's 0.25 D is 1.2
+    set: {multi_resolution.band_depth: 0.05333333333333334}
+    checkpoint_interval: 0.5
+    compare:
+      # Test4's window (above); the pattern of Test6 against Test4's is docs/validation.md's comparison
+      pattern: {kind: wave-pattern, fn: 0.328, x_window: [0.0, 0.95], y_window: [0.12, 0.5]}
+      resistance: {kind: resistance, fn: 0.328}
   test7:
     enabled: false
-    pending_reason: "needs the two-band layer with a body and open boundaries (refused today: still water only)"
-    scene: config/cases/test4.yaml
+    pending_reason: "its fine band (dx/L 0.0008, 145 M particles in the seed) needs a cluster (profiles/slurm); at a 2-core scale it would repeat Test6"
+    scene: config/cases/test7.yaml
 report: {title: "shipwave: seed Table III (Test4-Test7) at scale 8"}

@@ -46,6 +46,8 @@ def add_parser(sub):
                    help="a ship scene file: its hull (a Wigley body), Fn, g, dx (the band limit) and fluid region "
                         "(the grid) are the defaults of the options above (the options win)")
     p.add_argument("--scene-scale", type=float, default=1.0, help="the --scale of the SPH run of --scene (default 1)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="the --set overrides of the SPH run of --scene (repeatable), so the scene loads as the run's")
     p.add_argument("--out", required=True, help="output NetCDF file, e.g. results/reference/wigley_fn0.35.nc")
     p.add_argument("--beam", type=float, default=None, help="Wigley beam B [m] (default 0.1 L)")
     p.add_argument("--draft", type=float, default=None, help="Wigley draft T [m] (default 0.0625 L)")
@@ -138,10 +140,10 @@ def _from_scene(args):
     """Fill the options not given from a ship scene (``--scene``): the first Wigley body (its bow at x = 0 of the
     scene frame), Fn = U/sqrt(g L) of the inflow, g, the SPH dx at ``--scene-scale`` and the fluid region
     (x from the inlet to the outlet, y mirrored to the full width, the spacing of the scene's maps)."""
-    from shipwave.config import SceneError, load_scene
+    from shipwave.config import SceneError, load_scene, parse_override
 
     try:
-        cfg = load_scene(args.scene, scale=args.scene_scale)
+        cfg = load_scene(args.scene, scale=args.scene_scale, overrides=dict(parse_override(s) for s in args.set))
     except SceneError as exc:
         raise _Bad(f"--scene: {exc}") from None
     wig = [b for b in cfg.bodies if b.kind == "wigley"]

@@ -89,6 +89,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--case", required=True, help="ship scene file, e.g. config/cases/wigley_fn0.316.yaml")
     ap.add_argument("--scale", type=float, default=1.0)
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="scene overrides of the run (shipwave run --set), repeatable")
     ap.add_argument("--out", required=True)
     ap.add_argument("--run-dir", default=None, help="an existing completed run of --case at --scale")
     ap.add_argument("--threads", type=int, default=None)
@@ -96,22 +98,23 @@ def main(argv=None):
     ap.add_argument("--pattern-window", type=float, nargs=4, default=None, metavar=("X0", "X1", "Y0", "Y1"),
                     help="x and |y| window of the wave-pattern fits (default: the steady region of the run)")
     args = ap.parse_args(argv)
-    from shipwave.config import load_scene
+    from shipwave.config import load_scene, parse_override
     from shipwave.extract.run_data import load_run
     from solver.io import write_json_atomic
     from solver.io.diagnostics import read_diagnostics
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    cfg = load_scene(args.case, scale=args.scale)
+    cfg = load_scene(args.case, scale=args.scale, overrides=dict(parse_override(s) for s in args.set))
+    sets = [a for s in args.set for a in ("--set", s)]
     run_dir = Path(args.run_dir) if args.run_dir else out / "run"
     if args.run_dir is None:
-        _sh(["run", args.case, "--out", run_dir, "--scale", args.scale, "--quiet",
+        _sh(["run", args.case, "--out", run_dir, "--scale", args.scale, "--quiet", *sets,
              *(["--threads", args.threads] if args.threads else [])])
     avg = list(args.average or cfg.extract.mean_window or [])
     _sh(["extract", run_dir, "--out", out / "extract", *(["--average", *avg] if avg else [])])
     (out / "reference").mkdir(exist_ok=True)
-    _sh(["reference", "--scene", args.case, "--scene-scale", args.scale, "--out", out / "reference" / "michell.nc"])
+    _sh(["reference", "--scene", args.case, "--scene-scale", args.scale, *sets, "--out", out / "reference" / "michell.nc"])
     wig = next(b for b in cfg.bodies if b.kind == "wigley")
     L, T = float(wig.param("length", 1.0)), float(wig.param("draft", 0.063))
     fn = cfg.open_boundaries.velocity / math.sqrt(cfg.physics.g * L)

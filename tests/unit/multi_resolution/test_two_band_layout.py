@@ -125,3 +125,27 @@ def test_a_coarse_block_off_the_channel_lattice_is_refused():
         build_scene(_channel(fluid=blocks))
     msg = str(err.value)
     assert "fluid[0].box" in msg and "coarse spacings" in msg and "Fix:" in msg
+
+
+@pytest.mark.parametrize("name, fine", [("test6", 0.0025 / 1.5), ("test7", 0.0025 / 3)])
+def test_seed_two_band_cases(name, fine):
+    """Test6/Test7 (Table III): Test4's domain and hull, the fine band at the seed's dx/L under a coarse
+    lattice 1.5 x wider, t_f 4; the seed's band 0.25 D holds a kernel support at scale 1, and at a coarse
+    scale the file says to widen it (the check refuses the thin band with the key and the fix)."""
+    cfg = load_scene(CASES / f"{name}.yaml")
+    t4 = load_scene(CASES / "test4.yaml")
+    assert cfg.numerics.dx == pytest.approx(fine) and cfg.multi_resolution.ratio == 1.5
+    assert cfg.multi_resolution.band_depth == pytest.approx(0.25 * 0.063, rel=1e-3)
+    assert cfg.run.t_end == 4.0 and cfg.domain == t4.domain and cfg.bodies == t4.bodies
+    with pytest.raises(SceneError) as err:
+        load_scene(CASES / f"{name}.yaml", scale=8 if name == "test6" else 16)
+    assert "multi_resolution.band_depth" in str(err.value) and "kernel support" in str(err.value)
+
+
+def test_test6_coarse_band_is_test4_lattice_at_scale_8():
+    """At the Table III campaign's scale (8, its band of 4 fine layers) Test6's coarse particles lie on Test4's
+    lattice in x and y (0.02), the seed's 'same discretisation of the low-resolution region'."""
+    cfg = load_scene(CASES / "test6.yaml", scale=8, overrides={"multi_resolution.band_depth": 4 * 0.02 / 1.5})
+    cb = build_scene(cfg).channel.coarse_band
+    assert cb.spacing[0] == pytest.approx(0.02) and cb.spacing[1] == pytest.approx(0.02)
+    assert cb.z_interface == pytest.approx(-4 * 0.02 / 1.5)
