@@ -71,6 +71,7 @@ def test_uniform_flow_meets_the_acceptance_threshold(channel_run, name, request)
         request.applymarker(pytest.mark.xfail(strict=True, reason="the coarse band's pressure-gradient sum at "
                                               "h/dx 0.89 (measured 1.38 % against 1 %)"))
     value, threshold, passed = acceptance(m)[name]
+    print(f"{run}: {name} = {value:.4g} (threshold {threshold:g})")  # the table of docs/validation.md (pytest -rP)
     assert passed, f"{name} = {value:.4g} (threshold {threshold:g})"
 
 
