@@ -100,3 +100,34 @@ def test_free_outflow_on_two_ranks_is_the_serial_run(free_runs):
     rec = json.loads((free_runs[2] / "run.json").read_text())
     assert rec["scene_config"]["open_boundaries"]["outflow"]["mode"] == "free"
     assert rec["parallel"]["migrated_particles"] > 0
+
+
+@pytest.fixture(scope="module")
+def two_band_runs(tmp_path_factory):
+    base = tmp_path_factory.mktemp("open_mpi_two_band")
+    out = {}
+    for n in (1, 2):
+        out[n] = base / f"r{n}"
+        r = run_mpi(n, [*SHIPWAVE, *RUN, "--out", out[n], "--set", "multi_resolution={band_depth: 0.04, ratio: 1.5}"],
+                    timeout=300)
+        assert r.returncode == 0, f"{n} ranks: {r.stdout}\n{r.stderr}"
+    return out
+
+
+def test_two_band_channel_on_two_ranks_is_the_serial_run(two_band_runs):
+    """Both lattices in the replicated inflow buffer (every rank creates the same planes of each with the
+    same ids) and the outflow: the same particles, positions and counts as the serial run, the band
+    columns included."""
+    serial, par = _snapshots(two_band_runs[1]), _snapshots(two_band_runs[2])
+    assert len(serial) == len(par) == 4
+    for a, b in zip(serial, par):
+        assert np.array_equal(a["id"], b["id"]) and np.array_equal(a["kind"], b["kind"]), a["time"]
+        d = np.abs(a["position"] - b["position"]).max() / np.abs(a["position"]).max()
+        assert d < 1e-10, (a["time"], d)
+    d1, d2 = _diagnostics(two_band_runs[1]), _diagnostics(two_band_runs[2])
+    for col in OPEN_COLUMNS + ("n_fine", "n_coarse", "n_coarse_near_surface"):
+        np.testing.assert_array_equal(d2[col], d1[col], err_msg=col)
+    assert d1["created"][-1] > 0 and d1["n_coarse"].min() > 0
+    rec1, rec2 = (json.loads((two_band_runs[n] / "run.json").read_text()) for n in (1, 2))
+    assert rec2["multi_resolution"]["pair_evaluations_run_total"] == rec1["multi_resolution"]["pair_evaluations_run_total"]
+    assert rec2["parallel"]["migrated_particles"] > 0
