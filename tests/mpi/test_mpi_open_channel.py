@@ -40,6 +40,19 @@ def _diagnostics(out: Path):
     return np.genfromtxt(out / "diagnostics.csv", delimiter=",", names=True, skip_header=1)
 
 
+def _same_snapshots(serial_dir: Path, par_dir: Path):
+    """The two runs' snapshots hold the same particles (ids, kinds) at positions equal to 1e-10 relative;
+    returns the serial run's snapshots."""
+    serial, par = _snapshots(serial_dir), _snapshots(par_dir)
+    assert len(serial) == len(par) == 4
+    for a, b in zip(serial, par):
+        assert a["time"] == b["time"]
+        assert np.array_equal(a["id"], b["id"]) and np.array_equal(a["kind"], b["kind"]), a["time"]
+        d = np.abs(a["position"] - b["position"]).max() / np.abs(a["position"]).max()
+        assert d < 1e-10, (a["time"], d)
+    return serial
+
+
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     base = tmp_path_factory.mktemp("open_mpi")
@@ -53,13 +66,7 @@ def runs(tmp_path_factory):
 
 @pytest.mark.parametrize("ranks", [2, 3])
 def test_open_channel_on_ranks_is_the_serial_run(runs, ranks):
-    serial, par = _snapshots(runs[1]), _snapshots(runs[ranks])
-    assert len(serial) == len(par) == 4
-    for a, b in zip(serial, par):
-        assert a["time"] == b["time"]
-        assert np.array_equal(a["id"], b["id"]) and np.array_equal(a["kind"], b["kind"]), a["time"]
-        d = np.abs(a["position"] - b["position"]).max() / np.abs(a["position"]).max()
-        assert d < 1e-10, (a["time"], d)
+    serial = _same_snapshots(runs[1], runs[ranks])
     # the flow went through: the last snapshot's fluid ids are not those of the first
     assert not np.isin(serial[-1]["id"][serial[-1]["kind"] == 0], serial[0]["id"]).all()
     d1, d2 = _diagnostics(runs[1]), _diagnostics(runs[ranks])
@@ -88,12 +95,7 @@ def test_free_outflow_on_two_ranks_is_the_serial_run(free_runs):
     """The free outflow's rows carry the fluid's extrapolated state: each rank's share of the mirror
     nodes' Shepard sums is reduced before the division, so the buffer rows' positions (which move with
     the extrapolated velocity) and the fluid match the serial run."""
-    serial, par = _snapshots(free_runs[1]), _snapshots(free_runs[2])
-    assert len(serial) == len(par) == 4
-    for a, b in zip(serial, par):
-        assert np.array_equal(a["id"], b["id"]) and np.array_equal(a["kind"], b["kind"]), a["time"]
-        d = np.abs(a["position"] - b["position"]).max() / np.abs(a["position"]).max()
-        assert d < 1e-10, (a["time"], d)
+    _same_snapshots(free_runs[1], free_runs[2])
     d1, d2 = _diagnostics(free_runs[1]), _diagnostics(free_runs[2])
     for col in OPEN_COLUMNS:
         np.testing.assert_array_equal(d2[col], d1[col], err_msg=col)
@@ -118,12 +120,7 @@ def test_two_band_channel_on_two_ranks_is_the_serial_run(two_band_runs):
     """Both lattices in the replicated inflow buffer (every rank creates the same planes of each with the
     same ids) and the outflow: the same particles, positions and counts as the serial run, the band
     columns included."""
-    serial, par = _snapshots(two_band_runs[1]), _snapshots(two_band_runs[2])
-    assert len(serial) == len(par) == 4
-    for a, b in zip(serial, par):
-        assert np.array_equal(a["id"], b["id"]) and np.array_equal(a["kind"], b["kind"]), a["time"]
-        d = np.abs(a["position"] - b["position"]).max() / np.abs(a["position"]).max()
-        assert d < 1e-10, (a["time"], d)
+    _same_snapshots(two_band_runs[1], two_band_runs[2])
     d1, d2 = _diagnostics(two_band_runs[1]), _diagnostics(two_band_runs[2])
     for col in OPEN_COLUMNS + ("n_fine", "n_coarse", "n_coarse_near_surface"):
         np.testing.assert_array_equal(d2[col], d1[col], err_msg=col)
