@@ -43,6 +43,13 @@ def _relaxation_problems(d: dict) -> list[Problem]:
         return [Problem(("relaxation",),
                         "is not available with open_boundaries (the inflow buffer is not relaxed at rest)",
                         "remove relaxation: from this scene, or the open_boundaries: section")]
+    # measured on the submerged cube across the band interface: after the relaxation it carried 7.8 N of its
+    # 9.81 N buoyancy, while packing (which moves the interface particles too) starts it at 9.80 N
+    if d["relaxation"] is not None and d["multi_resolution"] is not None and d["bodies"]:
+        return [Problem(("relaxation",),
+                        "is not available with multi_resolution and bodies: relaxing the two lattices next to a "
+                        "body leaves it about 20 % short of its buoyancy",
+                        "replace relaxation: by packing: {iterations: 60}")]
     return []
 
 

@@ -149,3 +149,12 @@ def test_test6_coarse_band_is_test4_lattice_at_scale_8():
     cb = build_scene(cfg).channel.coarse_band
     assert cb.spacing[0] == pytest.approx(0.02) and cb.spacing[1] == pytest.approx(0.02)
     assert cb.z_interface == pytest.approx(-4 * 0.02 / 1.5)
+
+
+def test_relaxation_with_two_bands_and_a_body_is_refused():
+    with pytest.raises(SceneError) as err:
+        load_scene(CASES / "hydrostatic_box.yaml", overrides={"multi_resolution": {"band_depth": 0.2}})
+    msg = str(err.value)
+    assert "relaxation" in msg and "packing: {iterations: 60}" in msg and "Fix:" in msg
+    load_scene(CASES / "hydrostatic_box.yaml", overrides={"multi_resolution": {"band_depth": 0.2},
+                                                        "relaxation": None, "packing": {"iterations": 60}})
