@@ -8,10 +8,10 @@
 #
 # The band must hold at least one kernel support 3h = 4 fine layers: 0.25 D = 0.0158 does at --scale 1 and 2
 # (9 and 5 layers); at a coarser scale give the band with --set multi_resolution.band_depth=4*dx or more
-# (config/campaigns/table_III.yaml runs scale 8 with 4 layers, 0.0533).  Time mean over t = 3..4.
+# (config/campaigns/table_III.yaml runs scale 8 with 5 layers, 0.0667, below the draft).  Time mean over t = 3..4.
 #
 #   --scale   fine dx   coarse dx   band (layers)    particles before the hull: fine + coarse   steps to t = 4
-#   8         0.0133    0.02        0.0533 (4)       22 560 + 25 200 = 48 k                     ~ 820
+#   8         0.0133    0.02        0.0667 (5)       28 200 + 25 200 = 53 k                     ~ 820
 #   2         0.0033    0.005       0.0167 (5)       0.45 M + 1.98 M = 2.4 M                    ~ 3 300
 #   1         0.0017    0.0025      0.0150 (9)       3.3 M + 15.8 M = 19.1 M (the seed: 22 M)   ~ 6 600
 # (counts: the layout of shipwave.scenes.two_band_fluid; steps: dt ~ 0.0049 measured at scale 8, x scale)
