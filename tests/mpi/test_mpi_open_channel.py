@@ -80,15 +80,19 @@ def test_open_channel_on_ranks_is_the_serial_run(runs, ranks):
     assert par_rec["ranks"] == ranks and par_rec["migrated_particles"] > 0 and par_rec["rebalances"] >= 1, par_rec
 
 
-@pytest.fixture(scope="module")
-def free_runs(tmp_path_factory):
-    base = tmp_path_factory.mktemp("open_mpi_free")
+def _serial_and_two_ranks(base: Path, setting: str) -> dict:
+    """The run folders of the channel with ``--set setting`` on 1 and 2 ranks."""
     out = {}
     for n in (1, 2):
         out[n] = base / f"r{n}"
-        r = run_mpi(n, [*SHIPWAVE, *RUN, "--out", out[n], "--set", "open_boundaries.outflow.mode=free"], timeout=300)
+        r = run_mpi(n, [*SHIPWAVE, *RUN, "--out", out[n], "--set", setting], timeout=300)
         assert r.returncode == 0, f"{n} ranks: {r.stdout}\n{r.stderr}"
     return out
+
+
+@pytest.fixture(scope="module")
+def free_runs(tmp_path_factory):
+    return _serial_and_two_ranks(tmp_path_factory.mktemp("open_mpi_free"), "open_boundaries.outflow.mode=free")
 
 
 def test_free_outflow_on_two_ranks_is_the_serial_run(free_runs):
@@ -106,14 +110,8 @@ def test_free_outflow_on_two_ranks_is_the_serial_run(free_runs):
 
 @pytest.fixture(scope="module")
 def two_band_runs(tmp_path_factory):
-    base = tmp_path_factory.mktemp("open_mpi_two_band")
-    out = {}
-    for n in (1, 2):
-        out[n] = base / f"r{n}"
-        r = run_mpi(n, [*SHIPWAVE, *RUN, "--out", out[n], "--set", "multi_resolution={band_depth: 0.04, ratio: 1.5}"],
-                    timeout=300)
-        assert r.returncode == 0, f"{n} ranks: {r.stdout}\n{r.stderr}"
-    return out
+    return _serial_and_two_ranks(tmp_path_factory.mktemp("open_mpi_two_band"),
+                                 "multi_resolution={band_depth: 0.04, ratio: 1.5}")
 
 
 def test_two_band_channel_on_two_ranks_is_the_serial_run(two_band_runs):
