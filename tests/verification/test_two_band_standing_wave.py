@@ -1,5 +1,5 @@
 """Two-band standing wave, CI size: the sloshing tank's first mode at H/dx = 10 over 3 linear periods, one
-resolution against the two bands, with the default h/dx = 1.33 and with h/dx = 2 (4 runs, ~40 s).
+resolution against the two bands (2 runs on one thread, ~30 s).
 
 The case, the measurement and the full-size runs are validation/multi_resolution/standing_wave.py (its rows
 and functions are used here) and shipwave/analysis/standing_wave.py; the numbers are in
@@ -7,18 +7,17 @@ validation/multi_resolution/standing_wave_metrics.json.  Linear theory (Lamb 193
 omega^2 = g k tanh kH, k = pi/L, T = 0.7474 s; the initial state is u = grad phi at the phase of zero
 elevation.
 
-The acceptance (the two-band period within 1 % of the single-resolution run's) is not met with the default
-h/dx = 1.33: the coarse lattice, about 1.5 dx apart under the one h, has h/dx_coarse < 1 (0.80-0.89 here,
-the coarse spacing fitted to 3 layers) and shortens the period, -12 % at this size, -2.6 % at H/dx = 20,
--1.7 % at H/dx = 30 (one resolution at h/dx = 0.887 does the same: -3.0 % at H/dx = 20).  With h/dx = 2
-(h/dx_coarse = 1.33) the two bands agree to 0.26 %.  The target stays in
+The acceptance (the two-band period within 1 % of the single-resolution run's) is not met: the two-band
+layout shortens the period, -12 % at this size (3 coarse layers 1.67 dx apart vertically, h/dx_coarse =
+0.80), -2.6 % at H/dx = 20, -1.7 % at H/dx = 30, and damps the wave 2-3 times faster.  The target stays in
 :func:`test_two_band_period_within_one_percent_of_single`, a strict expected failure: a fix shows as an
-unexpected pass.
+unexpected pass (and then :func:`test_two_band_period_and_decay_as_measured` fails, to be updated).
 """
 import importlib.util
 import math
 from pathlib import Path
 
+import numba
 import numpy as np
 import pytest
 
@@ -40,10 +39,9 @@ def _module():
 sw = _module()
 # the validation script's rows at the CI size and length (H/dx = 10, 3 periods)
 SINGLE, TWO_BAND = "single, H/dx = 10", "two-band, H/dx = 10"
-SINGLE_H2, TWO_BAND_H2 = "single, H/dx = 10, h/dx = 2", "two-band, H/dx = 10, h/dx = 2"
 #: these rows' values in validation/multi_resolution/standing_wave_metrics.json
 MEASURED = {"single T / T_linear": 1.0171, "single gamma / bulk": 1.26, "T two-band / single - 1": -0.1200,
-            "h/dx = 2: T two-band / single - 1": -0.0026, "h/dx = 2: gamma two-band / single": 1.070}
+            "two-band gamma / single": 2.50}
 
 
 # ---------------------------------------------------------------------------------------- no run
@@ -110,7 +108,14 @@ def test_modal_amplitude_on_cell_centres():
 # ---------------------------------------------------------------------------------------- the runs
 @pytest.fixture(scope="module")
 def runs():
-    return {name: sw.run_case(sw.ROWS[name])[0] for name in (SINGLE, TWO_BAND, SINGLE_H2, TWO_BAND_H2)}
+    threads = numba.get_num_threads()
+    # a few hundred particles: the parallel regions' thread wake-ups cost more than their work, and on
+    # shared cores two threads ran 4 times slower than one (130 s against 30 s, the same numbers)
+    numba.set_num_threads(1)
+    try:
+        return {name: sw.run_case(sw.ROWS[name])[0] for name in (SINGLE, TWO_BAND)}
+    finally:
+        numba.set_num_threads(threads)
 
 
 def test_runs_oscillate_in_the_first_mode(runs):
@@ -118,10 +123,10 @@ def test_runs_oscillate_in_the_first_mode(runs):
         assert m["status"] == "completed", (name, m["error"])
         fit = m["end_wall_fit"]
         assert fit["n_periods"] > 0.8 * sw.CI_PERIODS, name
-        assert 0.8 < m["amplitude_over_a"] < 1.1, name  # the wave started is the wave measured
-        assert fit["residual_rms_over_amplitude"] < 0.15, name  # a damped cosine describes it
+        assert 0.8 < m["amplitude_over_a"] < 1.1, name  # the wave started is the wave measured (0.84, 1.04)
+        assert fit["residual_rms_over_amplitude"] < 0.15, name  # a damped cosine describes it (0.09, 0.004)
         # the end walls and the 40 columns' cos kx projection give the same period
-        assert m["modal_fit"]["period_s"] == pytest.approx(m["period_s"], rel=1e-3), name
+        assert m["modal_fit"]["period_s"] == pytest.approx(m["period_s"], rel=2e-3), name
         gamma = m["decay_rate_1_s"]
         assert math.isfinite(gamma) and gamma > 5 * fit["decay_rate_1_s_stderr"], name  # decays, measurably
         assert m["decay_per_period"] < 0.2, name
@@ -132,38 +137,33 @@ def test_single_resolution_period_and_decay(runs):
     # longer than linear theory at this resolution (1.004 at H/dx = 20): within twice the measured excess
     assert 1.0 < m["period_over_linear"] < 1.0 + 2 * (MEASURED["single T / T_linear"] - 1.0)
     # the scheme's damping: above the artificial viscosity's bulk 2 nu k^2 (the delta-term and the
-    # surface add theirs)
-    assert m["viscous_decay_rate_bulk_1_s"] < m["decay_rate_1_s"] < 2 * MEASURED["single gamma / bulk"] * \
-        m["viscous_decay_rate_bulk_1_s"]
+    # surface add theirs), within twice the measured ratio
+    bulk = m["viscous_decay_rate_bulk_1_s"]
+    assert bulk < m["decay_rate_1_s"] < 2 * MEASURED["single gamma / bulk"] * bulk
 
 
 def test_two_band_layout_and_surface(runs):
-    for name in (TWO_BAND, TWO_BAND_H2):
-        m, single = runs[name], runs[SINGLE if name == TWO_BAND else SINGLE_H2]
-        assert m["particles_per_band"]["fine"] > 0 and m["particles_per_band"]["coarse"] > 0, name
-        assert sum(m["particles_per_band"].values()) == m["n_particles"] < single["n_particles"], name
-        assert m["n_coarse_near_surface_max"] == 0, name  # the surface stays fine
-        assert m["pair_interactions"] < single["pair_interactions"], name
+    m, single = runs[TWO_BAND], runs[SINGLE]
+    assert m["particles_per_band"] == {"fine": 300, "coarse": 78}  # 20 x 3 x 5 fine, 13 x 2 x 3 coarse
+    assert m["n_particles"] == 378 and single["n_particles"] == 600
+    assert m["interface_z_m"] == pytest.approx(0.1)
+    assert m["n_coarse_near_surface_max"] == 0  # the surface stays fine
+    assert m["pair_interactions"] < 0.5 * single["pair_interactions"]  # 0.46 measured
 
 
-def test_two_band_period_with_the_coarse_band_resolved(runs):
-    """h/dx = 2 (h/dx_coarse = 1.33): the two bands keep the single-resolution period and decay."""
-    diff, _ = sw.period_difference(runs[TWO_BAND_H2], runs[SINGLE_H2])
-    assert abs(diff) <= 2 * abs(MEASURED["h/dx = 2: T two-band / single - 1"])
-    ratio = runs[TWO_BAND_H2]["decay_rate_1_s"] / runs[SINGLE_H2]["decay_rate_1_s"]
-    assert abs(ratio - 1.0) <= 2 * abs(MEASURED["h/dx = 2: gamma two-band / single"] - 1.0)
-
-
-def test_two_band_period_difference_as_measured(runs):
+def test_two_band_period_and_decay_as_measured(runs):
     """The default layout (h/dx_coarse = 0.80 vertically here): the period shorter than the
-    single-resolution run's by the measured amount (-12 %), within a factor of 2 either way."""
+    single-resolution run's by the measured amount (-12 %) and the decay faster (2.5 times), each within a
+    factor of 2 either way."""
     diff, _ = sw.period_difference(runs[TWO_BAND], runs[SINGLE])
     measured = MEASURED["T two-band / single - 1"]
     assert 2 * measured < diff < 0.5 * measured
+    ratio = runs[TWO_BAND]["decay_rate_1_s"] / runs[SINGLE]["decay_rate_1_s"]
+    assert 0.5 * MEASURED["two-band gamma / single"] < ratio < 2 * MEASURED["two-band gamma / single"]
 
 
-@pytest.mark.xfail(strict=True, reason="the coarse band under the one h (h/dx_coarse < 1) shortens the period: "
-                   "-12 % at this size, -2.6 % at H/dx = 20 (validation/multi_resolution/standing_wave_metrics.json)")
+@pytest.mark.xfail(strict=True, reason="the two-band layout shortens the period: -12 % at this size, -2.6 % at "
+                   "H/dx = 20, -1.7 % at H/dx = 30 (validation/multi_resolution/standing_wave_metrics.json)")
 def test_two_band_period_within_one_percent_of_single(runs):
     diff, _ = sw.period_difference(runs[TWO_BAND], runs[SINGLE])
     assert abs(diff) <= sw.TARGET

@@ -1,6 +1,8 @@
 """Two-band standing wave: the period of a sloshing tank's first mode with the band interface under the wave.
 
-Usage (from the repository root):
+Usage (from the repository root; the 20 rows take ~25 min on 2 idle cores, the longest, one resolution at
+H/dx = 30, 7 min; each row's wall_time_s in the JSON; ``--only NAME ...`` runs some, ``--only`` alone
+recomputes the comparisons):
 
     python validation/multi_resolution/standing_wave.py --out results/validation/multi_resolution/standing_wave \\
         --json validation/multi_resolution/standing_wave_metrics.json [--only NAME ...] [--periods N]
@@ -11,29 +13,45 @@ within 1 % of the single-resolution fine run; the decay rate is reported.
 **The case.**  ``config/cases/hydrostatic_tank.yaml`` (mirror walls on the four sides and the bed, open
 top) overridden to a quasi-2D tank: length L = 0.4 m, depth H = 0.2 m (kH = pi/2, an intermediate depth:
 the orbital motion reaches the bed at cosh(0)/cosh(kH) = 0.40 of its surface value), a slab of 3 fine
-layers in y between two mirror walls (the flow keeps its layers identical, so it is 2D).  The first mode,
-k = pi/L, amplitude a = 0.05 H (a k = 0.079), starts from the still-water lattice with the linear
-velocity u = grad phi at the phase of zero elevation (:func:`shipwave.analysis.standing_wave.initial_velocity`;
-the surface is flat and the pressure hydrostatic then, so this is the wave's exact linear state).  Linear
-theory (Lamb 1932, Arts. 227-228): omega^2 = g k tanh kH, T = 2 pi / omega = 0.7474 s.
+layers in y between two mirror walls (the flow keeps its layers identical, so it is 2D; the wall images
+complete every support across 3 layers).  The first mode, k = pi/L, amplitude a = 0.05 H (a k = 0.079),
+starts from the still-water lattice with the linear velocity u = grad phi at the phase of zero elevation
+(:func:`shipwave.analysis.standing_wave.initial_velocity`; the surface is flat and the pressure
+hydrostatic then, so this is the wave's exact linear state).  Linear theory (Lamb 1932, Arts. 227-228):
+omega^2 = g k tanh kH, T = 2 pi / omega = 0.7474 s.
 
-Rows, each at H/dx = 20 (dx = 0.01 m; the validation) and at H/dx = 10 (the CI size,
-tests/verification/test_two_band_standing_wave.py), 6 periods:
+**The rows** (:data:`ROWS`; 6 periods, the CI rows 3):
 
-* ``single``: one resolution at dx (the reference);
-* ``two-band``: ``multi_resolution: {band_depth: 5 dx, ratio: 1.5}``: fine particles in the 5 layers
-  under the surface, coarse ones about 1.5 dx apart below (at H/dx = 20 the interface is at z = 0.75 H,
-  where the wave's horizontal velocity is still 0.71 of its surface value: the coarse band carries most
-  of the flow); one h = 1.33 dx everywhere.
+* ``single, H/dx = 20``: one resolution at dx = 0.01 m, h = 1.33 dx (the reference);
+* ``two-band, H/dx = 20``: ``multi_resolution: {band_depth: 5 dx, ratio: 1.5}``: fine particles in the 5
+  layers under the surface, coarse ones about 1.5 dx apart below (the interface at z = 0.75 H, where the
+  wave's horizontal velocity is still 0.71 of its surface value: the coarse band carries most of the
+  flow); one h everywhere; and the band 8 dx deep (the still-water tank's, validation/multi_resolution/tank.py);
+* the resolution: H/dx = 30 (the band 8 layers, 0.053 m) and H/dx = 10 (the CI size and length,
+  tests/verification/test_two_band_standing_wave.py; also at a/H = 0.025);
+* the kernel's width against the coarse spacing: h/dx = 2 (Gaussian; h/dx_coarse = 1.33, 3.4 times the
+  neighbours) and the Wendland C2 kernel at h/dx = 2 (support 2h = 4 dx, the default's neighbour count),
+  each in both layouts; one resolution at the coarse band's h/dx (Gaussian 1.33/1.5 = 0.887 at H/dx = 13
+  and 20, Wendland 2/1.5 = 1.333 at H/dx = 20) against its default.
 
-Measured (:mod:`shipwave.analysis.standing_wave`): the elevation at the two end walls every T/50 by the
+**Measured** (:mod:`shipwave.analysis.standing_wave`): the elevation at the two end walls every T/50 by the
 colour-function level set, s = (eta(0) - eta(L))/2 (the odd modes), fitted by a damped cosine
 A exp(-gamma t) cos(omega t + phase) + c over the whole run: the period 2 pi/omega and the decay rate
 gamma with their standard errors, the same fit of the cos(kx) projection of 40 columns across the tank
-(a cross-check), the relative period difference two-band against single, the particles per band, the
-coarse particles within 2h of the free surface (max over the run), the pair evaluations and the wall time.
-For context: the linear period, and the bulk viscous decay 2 nu k^2 (Lamb, Art. 348) of the artificial
-viscosity's nu = alpha h c0 / 10 (the density diffusion and the surface add to the scheme's).
+(a cross-check), the period ratios of :data:`COMPARISONS`, the particles per band, the coarse particles
+within 2h of the free surface (max over the run), the pair evaluations and the wall time.  For context:
+the linear period, and the bulk viscous decay 2 nu k^2 (Lamb, Art. 348) of the artificial viscosity's
+nu = alpha h c0 / 10 (the density diffusion and the surface add to the scheme's).
+
+**Result** (standing_wave_metrics.json): the acceptance is not met.  The two-band period is shorter than
+the single-resolution one's by 2.6 % at H/dx = 20 (2.2 % with the band 8 dx deep), 1.7 % at H/dx = 30,
+12 % at H/dx = 10, and the wave decays 2.2-3 times faster.  Not the amplitude (halving a moves the
+two-band period by -0.17 +- 0.32 %) nor the measurement (the modal fit agrees to 0.06 %).  A lattice whose
+kernel is narrow against its spacing is the main part: one resolution at the coarse band's h/dx = 0.887 is
+3.0 % short at H/dx = 20 (4.7 % at H/dx = 13), the Wendland kernel at h/dx = 1.333 3.6 %; widening the
+kernel against the coarse spacing, Gaussian h/dx = 2, leaves the two-band period 1.05 +- 0.06 % short at
+H/dx = 20 (0.26 % at H/dx = 10) with the single-resolution decay (x 1.07); the Wendland kernel at h/dx = 2
+(as narrow as the default) 2.2 %.
 """
 import argparse
 import datetime
@@ -79,9 +97,8 @@ ROWS = {
     # the resolution: H/dx = 30 with the band about as deep as at H/dx = 20 (8 layers, 0.053 m)
     "single, H/dx = 30": {"n": 30},
     "two-band, H/dx = 30, band 8 dx": {"n": 30, "two_band": True, "band_layers": 8},
-    # the CI size and length (tests/verification/test_two_band_standing_wave.py runs these rows): H/dx = 10,
-    # 3 periods, the defaults and the coarse band resolved (h/dx = 2, so h/dx_coarse = 1.33; the band
-    # 3h = 6 fine layers deep), and the amplitude halved
+    # H/dx = 10, 3 periods: the CI size and length (tests/verification/test_two_band_standing_wave.py runs
+    # the first two), then the wider kernels (the band 3h = 6 fine layers deep) and the amplitude halved
     "single, H/dx = 10": {"n": 10, "periods": CI_PERIODS},
     "two-band, H/dx = 10": {"n": 10, "two_band": True, "periods": CI_PERIODS},
     "single, H/dx = 10, h/dx = 2": {"n": 10, "h_over_dx": 2.0, "periods": CI_PERIODS},
@@ -222,9 +239,11 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default="results/validation/multi_resolution/standing_wave")
     ap.add_argument("--json", default=None, help="also write the metrics here (rows merged into an existing file)")
-    ap.add_argument("--only", nargs="*", default=None, help="row names, e.g. 'single, H/dx = 20' (default: all; none: only the comparisons "
-                    "of the rows in the JSON)")
-    ap.add_argument("--periods", type=float, default=N_PERIODS, help="run length in linear periods (of the rows that give none)")
+    ap.add_argument("--only", nargs="*", default=None,
+                    help="row names, e.g. 'single, H/dx = 20' (default: all; none: only the comparisons of the rows "
+                    "in the JSON)")
+    ap.add_argument("--periods", type=float, default=N_PERIODS,
+                    help="run length in linear periods (of the rows that give none)")
     args = ap.parse_args(argv)
     unknown = [n for n in args.only or () if n not in ROWS]
     if unknown:
@@ -258,7 +277,9 @@ def main(argv=None):
         print(name, json.dumps({k: v for k, v in metrics.items() if not isinstance(v, (dict, list))}), flush=True)
         target.parent.mkdir(parents=True, exist_ok=True)
         target.write_text(json.dumps(doc, indent=2) + "\n")
-    comparisons = doc.setdefault("comparisons", {})
+    # the rows in ROWS's order (a row of an older version of this script kept after them), the comparisons anew
+    doc["rows"] = rows = {**{k: rows[k] for k in ROWS if k in rows}, **rows}
+    doc["comparisons"] = comparisons = {}
     for label, (num, den) in COMPARISONS.items():
         if "period_s" in rows.get(num, {}) and "period_s" in rows.get(den, {}):
             comparisons[label] = compare(rows[num], rows[den])
