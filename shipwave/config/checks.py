@@ -43,8 +43,8 @@ def _relaxation_problems(d: dict) -> list[Problem]:
         return [Problem(("relaxation",),
                         "is not available with open_boundaries (the inflow buffer is not relaxed at rest)",
                         "remove relaxation: from this scene, or the open_boundaries: section")]
-    # measured on the submerged cube across the band interface: after the relaxation it carried 7.8 N of its
-    # 9.81 N buoyancy, while packing (which moves the interface particles too) starts it at 9.80 N
+    # the submerged cube across the band interface, relaxed, carried about 20 % less than its buoyancy (one
+    # run, not a test); packed, it carries it within 1.1 % (tests/integration/test_cli_bodies.py)
     if d["relaxation"] is not None and d["multi_resolution"] is not None and d["bodies"]:
         return [Problem(("relaxation",),
                         "is not available with multi_resolution and bodies: relaxing the two lattices next to a "

@@ -110,8 +110,8 @@ def test_submerged_box_carries_its_buoyancy(tmp_path, helpers):
 def test_submerged_box_across_the_band_interface_carries_its_buoyancy(tmp_path, helpers):
     """The same cube in a two-band tank whose interface (z = 0.1 m, 10 fine layers of 0.02 m above it, three
     coarse layers of 0.033 m below) cuts the cube at mid-height: the wall terms take both lattices' volumes.
-    Packed (60 iterations, near the interface too: packing only the body's mismatch left the interface's
-    volume jump to shake the cube, its force oscillating 5-8 N), then to t = 0.5 s.  Measured over
+    Packed (60 iterations, near the interface too: in a one-off run packing only the body's mismatch left the
+    interface's volume jump to shake the cube), then to t = 0.5 s.  Measured over
     t = 0.1-0.5: the pressure integral 1.1 % below rho0 g V (spread 2.6 %; one resolution: +0.5 %, spread
     0.9 %), the momentum balance 5.6 % above it (one resolution +0.3 %): the coarse lattice next to the body
     and the interface is the larger error."""
@@ -129,5 +129,5 @@ def test_submerged_box_across_the_band_interface_carries_its_buoyancy(tmp_path, 
     assert 0.0 < d["reaction_box_z"][late].mean() / buoyancy - 1.0 < 0.11
     assert d["n_coarse"].min() > 0 and np.all(d["n_fine"] + d["n_coarse"] == d["n_fluid"])
     # the cube is filled for the surface indicator: the coarse particles under it are not near a free
-    # surface (without the fill 108-132 of the 284 were counted)
+    # surface (without the fill, a one-off run counted a third of them)
     assert d["n_coarse_near_surface"].max() == 0
