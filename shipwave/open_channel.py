@@ -20,7 +20,7 @@ import math
 import numpy as np
 
 from solver import FluidParticles, concatenate, hydrostatic_block
-from solver.open_boundaries import DampingZone, LateralDampingZone, OpenChannel, OpenChannelScene, RampedStream, buffer_planes
+from solver.open_boundaries import DampingZone, LateralDampingZone, OpenChannel, OpenChannelScene, RampedStream
 from solver.terms import Gravity
 
 from .config import SceneError, derived
@@ -91,12 +91,6 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
         from .scenes import channel_coarse_band
 
         coarse_band = channel_coarse_band(cfg)
-    # the inflow buffer length: the longest of its lattices' (each the support plus skin plus a plane)
-    lb = max(buffer_planes(R, scene.skin, s) * s for s in (dx,) + (() if coarse_band is None else (coarse_band.spacing[0],)))
-    if dom.min[0] > x_in - lb - dx or dom.max[0] < x_out + out_len + dx:
-        raise _error(cfg, "domain", f"must hold the inflow buffer from x = {x_in - lb - dx:g} m and the outflow "
-                     f"buffer to x = {x_out + out_len + dx:g} m (got x = [{dom.min[0]:g}, {dom.max[0]:g}] m)",
-                     "widen the domain in x around the two planes")
     ramp = derived.ramp_time(x_in, x_out, U) if ob.ramp_time is None else float(ob.ramp_time)
     damping = None
     L_d = derived.damping_length(U, g_abs, x_out - x_in) if ob.damping_length is None else float(ob.damping_length)
@@ -120,6 +114,12 @@ def open_channel_scene(cfg, scene) -> OpenChannelScene:
                                            g_abs) for side in ob.lateral_sides)
     channel = OpenChannel(x_in, x_out, z_bed, ob.depth, y_lo, y_hi, RampedStream(U, ramp), out_len, damping,
                           ob.outflow_mode, lateral, coarse_band)
+    # the inflow buffer length: the longest of its lattices' (solver.open_boundaries.InflowBuffer.length)
+    lb = max(lat.length for lat in channel.inlet_lattices(dx, R, scene.skin))
+    if dom.min[0] > x_in - lb - dx or dom.max[0] < x_out + out_len + dx:
+        raise _error(cfg, "domain", f"must hold the inflow buffer from x = {x_in - lb - dx:g} m and the outflow "
+                     f"buffer to x = {x_out + out_len + dx:g} m (got x = [{dom.min[0]:g}, {dom.max[0]:g}] m)",
+                     "widen the domain in x around the two planes")
     first = int(scene.fluid.id.max()) + 1 if scene.fluid.n else 0
     outflow = outflow_fill(channel, dx, out_len, cfg.physics.rho0, cfg.physics.c0, g_abs, first)
     fluid = remove_behind_open_sheets(concatenate([scene.fluid, outflow]), scene.bodies)

@@ -134,7 +134,6 @@ def two_band_fluid(cfg, g_abs, first_id=0):
     num, phys, mr = cfg.numerics, cfg.physics, cfg.multi_resolution
     dx = num.dx
     level = cfg.still_water_level
-    n_fine = int(round(mr.band_depth / dx))
     z_i = interface_level(cfg)
     channel = channel_coarse_band(cfg) if cfg.open_boundaries is not None else None
     blocks, first, n_f, n_c, spacings = [], first_id, 0, 0, []
@@ -170,7 +169,7 @@ def two_band_fluid(cfg, g_abs, first_id=0):
             n_c += blk.n
             spacings.append(spacing.tolist())
     record = {"particles_per_band": {"fine": n_f, "coarse": n_c}, "interface_z": z_i,
-              "band_depth": n_fine * dx, "fine_spacing": dx, "coarse_spacing": spacings, "ratio": mr.ratio}
+              "band_depth": level - z_i, "fine_spacing": dx, "coarse_spacing": spacings, "ratio": mr.ratio}
     return concatenate(blocks), record
 
 
