@@ -16,6 +16,7 @@ Per validation case (``validation/<case>/``):
   windows, and the diagnostics of one run (pressure-fit level, wall profile, near-wall moment and pressure,
   momentum exchange, element bias)
 * :mod:`.open_channel`       the uniform open-channel flow's acceptance measurements
+* :mod:`.standing_wave`      a tank's first sloshing mode: linear theory, initial flow, damped-cosine period and decay
 * :mod:`.breaking`           Break1/Break2: plunging-jet height, crest, mass balance, cut and elevation map
 
 Method, units and sources are in each module's docstring; ``shipwave compare hull-profile |
