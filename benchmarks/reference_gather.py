@@ -28,7 +28,7 @@ from solver.rhs.gradient_pass import LAMBDA_MIN, MIN_NEIGHBOURS
 from solver.rhs.linalg3 import sym3_inverse, sym3_min_eigenvalue
 
 __all__ = ["csr_neighbours", "reference_pass1", "reference_pass2", "jittered_cube", "seed_pass2", "median_time",
-           "reference_rates"]
+           "interleaved_times", "median_ratio", "reference_calls", "reference_rates"]
 
 
 def jittered_cube(n_side, dx=0.01, h_over_dx=1.33, jitter=0.05, seed=0, c0=20.0, rho0=1000.0):
@@ -67,7 +67,7 @@ def seed_pass2(h, c0, rho0, delta=0.1, alpha=0.01):
         pairs.append(type(t).make_pair(len(par)))
         par += t.param_values(c)
     fp = make_force_pass(get_kernel("gaussian").grad_factor, fuse_pairs(pairs), fuse_bodies([]))
-    return fp, np.array(par + [0.0])
+    return fp, tuple(par + [0.0])  # a tuple, as the solver passes it (RightHandSide.pass_params)
 
 
 def csr_neighbours(x, reach):
@@ -169,10 +169,34 @@ def median_time(fn, repeats):
     return statistics.median(ts)
 
 
-def reference_rates(case, threads, repeats, grad=None):
-    """The reference gather's pair rates on ``case`` (:func:`jittered_cube`) per thread count:
-    ``{nt: {"pass1_Mpairs_s", "pass2_Mpairs_s"}}`` (pairs inside the support, self excluded, over the
-    median time of ``repeats`` calls; numba's thread count is left at the last of ``threads``)."""
+def interleaved_times(calls, repeats):
+    """Wall times [s] of ``repeats`` rounds, each calling every function of ``calls`` (a dict) once in
+    turn, after one untimed call of each: ``{name: [t, ...]}``.  On a machine whose speed drifts (other
+    tenants, clock changes) a ratio of two codes is read per round, where both ran within a second of
+    each other, not from two medians taken minutes apart."""
+    import time
+
+    for fn in calls.values():
+        fn()
+    times = {name: [] for name in calls}
+    for _ in range(repeats):
+        for name, fn in calls.items():
+            t0 = time.perf_counter()
+            fn()
+            times[name].append(time.perf_counter() - t0)
+    return times
+
+
+def median_ratio(t_num, t_den):
+    """Median over rounds of ``t_num[k] / t_den[k]`` (per-round ratio of two :func:`interleaved_times` lists)."""
+    import statistics
+
+    return statistics.median(a / b for a, b in zip(t_num, t_den))
+
+
+def reference_calls(case, grad=None):
+    """The reference gather on ``case`` (:func:`jittered_cube`) ready to time: ``(pairs, {"pass1": f,
+    "pass2": f})`` with ``pairs`` the pair evaluations of one pass (inside the support, self excluded)."""
     x, n, V, v, rho, p, h, R = (case[k] for k in ("x", "n", "V", "v", "rho", "p", "h", "R"))
     if grad is None:
         grad = np.random.default_rng(1).normal(size=(n, 3))
@@ -180,10 +204,17 @@ def reference_rates(case, threads, repeats, grad=None):
     gr, fbr, drr, acr = np.zeros((n, 3)), np.zeros(n, dtype=np.int8), np.zeros(n), np.zeros((n, 3))
     dhc, ahc = 0.1 * h * case["c0"], 0.01 * h * case["c0"] * case["rho0"]
     pairs = int(np.diff(start).sum()) - n
+    return pairs, {"pass1": lambda: reference_pass1(x, rho, V, start, nbr, h, gr, fbr),
+                   "pass2": lambda: reference_pass2(x, v, rho, p, V, grad, start, nbr, h, dhc, ahc, drr, acr)}
+
+
+def reference_rates(case, threads, repeats, grad=None):
+    """The reference gather's pair rates on ``case`` (:func:`jittered_cube`) per thread count:
+    ``{nt: {"pass1_Mpairs_s", "pass2_Mpairs_s"}}`` (over the median time of ``repeats`` calls; numba's
+    thread count is left at the last of ``threads``)."""
+    pairs, calls = reference_calls(case, grad)
     out = {}
     for nt in threads:
         numba.set_num_threads(nt)
-        t1 = median_time(lambda: reference_pass1(x, rho, V, start, nbr, h, gr, fbr), repeats)
-        t2 = median_time(lambda: reference_pass2(x, v, rho, p, V, grad, start, nbr, h, dhc, ahc, drr, acr), repeats)
-        out[nt] = {"pass1_Mpairs_s": pairs / t1 / 1e6, "pass2_Mpairs_s": pairs / t2 / 1e6}
+        out[nt] = {f"{name}_Mpairs_s": pairs / median_time(fn, repeats) / 1e6 for name, fn in calls.items()}
     return out

@@ -137,7 +137,7 @@ class RightHandSide:
         for t in body_terms:
             body_key.append((type(t), len(params)))
             params += t.param_values(constants)
-        self.params = np.array(params + [0.0], dtype=np.float64)
+        self.params = np.array(params + [0.0], dtype=np.float64)  # the home of the values (open boundaries update theirs)
         self.pair_terms, self.body_terms, self.constants = list(pair_terms), list(body_terms), constants
         bodies = self.bodies
         walls_form = None if bodies is None else bodies.pressure_form
@@ -167,6 +167,15 @@ class RightHandSide:
         self._rows = GrowingArrays({"x": ((3,), float), "v": ((3,), float), "rho": ((), float),
                                     "p": ((), float), "V": ((), float), "grad": ((3,), float)})
         self._fluid_rows = GrowingArrays({"fallback": ((), np.int8), "npairs": ((), np.int64), "gamma": ((), float)})
+
+    def pass_params(self) -> tuple:
+        """The terms' parameters as the passes take them: a tuple of floats, not the array.
+
+        A tuple is passed by value, so each ``par[offset]`` is a register; an array's elements are
+        loads that LLVM cannot hoist out of the neighbour loop's support test, and where it vectorises
+        the loop it gathers them for every pair (pass 2 about 10 % slower, bit-identical results;
+        ``benchmarks/bench_passes.py``)."""
+        return tuple(self.params.tolist())
 
     def boundary(self, name):
         """The boundary called ``name`` (None if the scene has none)."""
@@ -278,11 +287,11 @@ class RightHandSide:
             self.timers["wall_pressure"] += time.perf_counter() - tw
             if n:
                 self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, *t.arrays(),
-                                 self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs,
+                                 self.inv_h, r2max, self.pass_params(), drho_out, acc_out, self.npairs,
                                  *self.bodies.element_arrays(), self.gamma)
         elif n:
             self._force_pass(n, self.x, self.v, self.rho, self.p, self.V, self.grad, *t.arrays(),
-                             self.inv_h, r2max, self.params, drho_out, acc_out, self.npairs)
+                             self.inv_h, r2max, self.pass_params(), drho_out, acc_out, self.npairs)
         # pass 1 visits the same pairs as pass 2: count them for each pass that ran
         self.pairs_evaluated += int(self.npairs[:n].sum()) * (2 if self.needs_gradient else 1)
         self.timers["pass2"] += time.perf_counter() - t2
@@ -305,7 +314,7 @@ class RightHandSide:
         out = np.empty((n, len(b.names), 3))
         if n:
             self._body_reaction(n, self.x, self.v, self.rho, self.p, self.V, self.grad, *self.table.arrays(),
-                                self.inv_h, self.radius * self.radius, self.params, *b.element_arrays(),
+                                self.inv_h, self.radius * self.radius, self.pass_params(), *b.element_arrays(),
                                 b.owner, b.elements.reflect, out)
         return out.sum(axis=0)
 
