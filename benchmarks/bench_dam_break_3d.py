@@ -101,20 +101,38 @@ def main(argv=None):
     ap.add_argument("--skin", type=float, default=None, help="neighbour skin as a fraction of the support")
     ap.add_argument("--reuse-table", action="store_true", help="rebuild only when a particle moved > skin/2")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "dam_break_3d.json"))
+    ap.add_argument("--rounds", type=int, default=1,
+                    help="alternate shipwave's and PySPH's runs this many times (the ratio is the median of the rounds')")
     ap.add_argument("--with-pysph", action="store_true",
                     help="also run PySPH's dam_break_3d in this run (needs benchmarks/.venv-pysph: "
                          "bash benchmarks/pysph/setup_venv.sh) and report both side by side")
     args = ap.parse_args(argv)
     import numba
 
+    runs = {nt: [] for nt in args.threads}
+    pysph_rounds = []
+    for rnd in range(args.rounds):
+        # each round: shipwave's repeats per thread count, then PySPH's, so that the per-round ratio
+        # compares two runs minutes apart rather than the two ends of a long benchmark
+        for nt in args.threads:
+            numba.set_num_threads(nt)
+            if rnd == 0:
+                one_run(args.dx, 2, args.skin)  # warm-up: compilation and first-touch allocation
+            runs[nt].append([one_run(args.dx, args.steps, args.skin, not args.reuse_table)
+                             for _ in range(args.repeats)])
+        if args.with_pysph:
+            pysph_rounds.append(run_pysph(args.threads))
     results = {}
     for nt in args.threads:
-        numba.set_num_threads(nt)
-        one_run(args.dx, 2, args.skin)  # warm-up: compilation and first-touch allocation
-        runs = [one_run(args.dx, args.steps, args.skin, not args.reuse_table) for _ in range(args.repeats)]
-        med = {k: statistics.median(r[k] for r in runs) for k in runs[0] if isinstance(runs[0][k], (int, float))}
-        med["timers_s"] = runs[0]["timers_s"]
-        med["repeats"] = [{k: r[k] for k in ("step_s", "pairs_per_s", "steal_fraction")} for r in runs]
+        flat = [r for rr in runs[nt] for r in rr]
+        med = {k: statistics.median(r[k] for r in flat) for k in flat[0] if isinstance(flat[0][k], (int, float))}
+        med["timers_s"] = flat[0]["timers_s"]
+        med["repeats"] = [{k: r[k] for k in ("step_s", "pairs_per_s", "steal_fraction")} for r in flat]
+        if pysph_rounds:
+            per_round = [statistics.median(r["pairs_per_s"] for r in rr) / ps[str(nt)]
+                         for rr, ps in zip(runs[nt], pysph_rounds)]
+            med["over_pysph_per_round"] = per_round
+            med["over_pysph"] = statistics.median(per_round)
         results[str(nt)] = med
     from reference_gather import jittered_cube, reference_rates
 
@@ -144,7 +162,8 @@ def main(argv=None):
         "threads": results,
     }
     if args.with_pysph:
-        out["pysph"] = run_pysph(args.threads)
+        out["pysph"] = {nt: statistics.median(ps[nt] for ps in pysph_rounds) for nt in pysph_rounds[0]}
+        out["pysph_rounds"] = pysph_rounds
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(out, indent=2))
     print("| threads | particles | neighbours | Mpairs/s | particle-RHS/s | particle-steps/s | neighbour share | "
@@ -156,11 +175,12 @@ def main(argv=None):
               f"{100 * r['neighbour_search_share']:.0f} % | {r['bytes_per_particle']:.0f} | "
               f"{r['simulated_time_throughput']:.3g} | {100 * r['steal_fraction']:.1f} % | {r['over_reference']:.2f} |")
     if "pysph" in out:
-        print("\n| threads | shipwave Mpairs/s | PySPH Mpairs/s | ratio |\n|---|---|---|---|")
+        print("\n| threads | shipwave Mpairs/s | PySPH Mpairs/s | ratio, median of rounds (per round) |\n|---|---|---|---|")
         for nt, r in results.items():
             ps = out["pysph"].get(nt)
             if ps:
-                print(f"| {nt} | {r['pairs_per_s'] / 1e6:.1f} | {ps / 1e6:.1f} | {r['pairs_per_s'] / ps:.1f} |")
+                print(f"| {nt} | {r['pairs_per_s'] / 1e6:.1f} | {ps / 1e6:.1f} | {r['over_pysph']:.1f} "
+                      f"({', '.join(f'{q:.1f}' for q in r['over_pysph_per_round'])}) |")
     return 0
 
 

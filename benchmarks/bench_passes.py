@@ -1,6 +1,6 @@
 """Micro-benchmark of the hot loops on a jittered lattice: table build, pass 1, pass 2, per skin.
 
-    python benchmarks/bench_passes.py [--n-side 40] [--skins 0.0 0.05 0.1] [--threads 1 2] [--repeats 5]
+    python benchmarks/bench_passes.py [--n-side 40] [--skins 0.0 0.05 0.1] [--threads 1 2] [--repeats 9]
 
 A cube of n_side^3 particles (spacing dx = 0.01 m, +-5 % jitter, sorted by cell),
 Gaussian kernel at h/dx = 1.33, the four delta-SPH terms of the seed.  For each
@@ -11,10 +11,13 @@ the skin costs.  Also the cost of one scalar ``exp`` (why the Gaussian is tabula
 thread count, the plain reference gather of ``benchmarks/reference_gather.py`` on the same particles
 (int64 CSR within the support, ``math.exp`` in the loop) with the solver's passes' speed as a ratio of
 it: the yardstick every tuning is measured against, on whichever CPU runs it (its model is recorded).
+The two passes and the reference's two run in alternation, ``--repeats`` rounds; each ratio is the
+median of the rounds' ratios, so a drift of the machine's speed does not enter it.
 """
 import argparse
 import json
 import math
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -39,11 +42,11 @@ def main(argv=None):
     ap.add_argument("--n-side", type=int, default=40)
     ap.add_argument("--skins", type=float, nargs="+", default=[0.0, 0.05, 0.1])
     ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
-    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--repeats", type=int, default=9, help="rounds of the four passes in alternation")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "passes.json"))
     args = ap.parse_args(argv)
 
-    from reference_gather import jittered_cube, median_time, reference_rates, seed_pass2
+    from reference_gather import interleaved_times, jittered_cube, median_ratio, median_time, reference_calls, seed_pass2
 
     from solver.kernels import get_kernel
     from solver.neighbours import build_table
@@ -59,6 +62,7 @@ def main(argv=None):
     npairs, fb, g2 = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int8), np.zeros((n, 3))
     from solver.io.run_record import compiled_code_target, cpu_model, cpu_vector_flags
 
+    ref_pairs, ref_calls = reference_calls(cs, grad)
     reference = {}
     _exp_loop(10)
     t0 = time.perf_counter()
@@ -66,7 +70,8 @@ def main(argv=None):
     exp_ns = (time.perf_counter() - t0) / 1e8 * 1e9
     rows = []
     for nt in args.threads:
-        reference.update(reference_rates(cs, [nt], args.repeats, grad=grad))  # sets the thread count
+        numba.set_num_threads(nt)
+        ref_t = {"pass1": [], "pass2": []}
         for skin in args.skins:
             reach = R * (1 + skin)
             first = build_table(x, x, reach, width_hint=400)  # sizes the next builds, as the solver's rebuilds
@@ -74,17 +79,27 @@ def main(argv=None):
             spare = build_table(x, x, reach, previous=first)
             tb = median_time(lambda: build_table(x, x, reach, previous=spare, recycle=True), args.repeats)
             tab = build_table(x, x, reach, previous=first)
-            t2 = median_time(lambda: fp(n, x, v, rho, p, V, grad, *tab.arrays(), 1 / h, R * R, par,
-                                        drho, acc, npairs), args.repeats)
-            t1 = median_time(lambda: gp(n, x, rho, V, *tab.arrays(), 1 / h, R * R, g2, fb), args.repeats)
+            # the solver's passes and the reference gather in alternation (interleaved_times)
+            t = interleaved_times({
+                "pass1": lambda: gp(n, x, rho, V, *tab.arrays(), 1 / h, R * R, g2, fb),
+                "pass2": lambda: fp(n, x, v, rho, p, V, grad, *tab.arrays(), 1 / h, R * R, par, drho, acc, npairs),
+                "reference_pass1": ref_calls["pass1"], "reference_pass2": ref_calls["pass2"]}, args.repeats)
+            t1, t2 = statistics.median(t["pass1"]), statistics.median(t["pass2"])
+            for name in ref_t:
+                ref_t[name] += t["reference_" + name]
             P = int(npairs.sum())
             rows.append({"threads": nt, "skin": skin, "n": n, "pairs_per_particle": P / n,
                          "candidates_per_pair": tab.n_entries / P, "build_s": tb, "pass1_s": t1, "pass2_s": t2,
                          "pass1_Mpairs_s": P / t1 / 1e6, "pass2_Mpairs_s": P / t2 / 1e6,
                          "both_passes_Mpairs_s": 2 * P / (t1 + t2) / 1e6,
                          "table_bytes_per_particle": tab.nbytes() / n,
-                         "pass1_over_reference": P / t1 / 1e6 / reference[nt]["pass1_Mpairs_s"],
-                         "pass2_over_reference": P / t2 / 1e6 / reference[nt]["pass2_Mpairs_s"]})
+                         "reference_pass1_Mpairs_s": ref_pairs / statistics.median(t["reference_pass1"]) / 1e6,
+                         "reference_pass2_Mpairs_s": ref_pairs / statistics.median(t["reference_pass2"]) / 1e6,
+                         # pair rates' ratio per round (the two codes a second apart), median over rounds
+                         "pass1_over_reference": median_ratio(t["reference_pass1"], t["pass1"]) * P / ref_pairs,
+                         "pass2_over_reference": median_ratio(t["reference_pass2"], t["pass2"]) * P / ref_pairs,
+                         "rounds": args.repeats})
+        reference[nt] = {f"{name}_Mpairs_s": ref_pairs / statistics.median(ts) / 1e6 for name, ts in ref_t.items()}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps({"command": "python benchmarks/bench_passes.py " + " ".join(argv or sys.argv[1:]),
                                           "cpu": cpu_model(), "cpu_flags": cpu_vector_flags(),

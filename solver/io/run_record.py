@@ -106,18 +106,21 @@ def cpu_vector_flags() -> list[str]:
 
 def compiled_code_target() -> str:
     """The instruction set numba compiles for: ``NUMBA_CPU_NAME`` when set (e.g. ``haswell``: AVX2 code on
-    any newer processor), else the host's CPU name as LLVM knows it (``native (...)``)."""
+    any newer processor), else the host's CPU name as LLVM knows it (``native (...)``); with ``", scalar
+    loops"`` appended when LLVM's loop vectoriser is off (``NUMBA_LOOP_VECTORIZE=0``)."""
     import os
 
     name = os.environ.get("NUMBA_CPU_NAME")
-    if name:
-        return name
-    try:
-        from llvmlite import binding
+    if not name:
+        try:
+            from llvmlite import binding
 
-        return f"native ({binding.get_host_cpu_name()})"
-    except Exception:  # noqa: BLE001 - a record field, never a reason to fail
-        return "native"
+            name = f"native ({binding.get_host_cpu_name()})"
+        except Exception:  # noqa: BLE001 - a record field, never a reason to fail
+            name = "native"
+    from numba.core import config
+
+    return name if config.LOOP_VECTORIZE else name + ", scalar loops"
 
 
 def provenance() -> dict[str, Any]:
