@@ -13,7 +13,7 @@ sys.path.insert(0, str(ROOT / "validation" / "stability"))
 import ship  # noqa: E402
 
 COMMITTED = json.loads((ROOT / "validation" / "stability" / "ship_metrics.json").read_text())
-REFERENCE = next(r for r in COMMITTED["rows"] if r["setting"].startswith("reference"))
+REFERENCE = next(r for name, r in COMMITTED["rows"].items() if name.startswith("reference"))
 
 
 @pytest.mark.parametrize("name", ["CFL 3.2 (the schema's limit)", "alpha = 0"])

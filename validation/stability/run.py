@@ -1,6 +1,6 @@
 """Stability envelope on stiff and extreme settings: the quasi-2D dam break at a/dx = 10.
 
-    python validation/stability/run.py --out results/validation/stability
+    python validation/stability/run.py --out results/validation/stability --json validation/stability/metrics.json
 
 Runs the Martin & Moyce dam break (to T = 4.2) with one setting pushed at a time
 -- CFL up to the RK4 limit, no artificial viscosity, no density diffusion, a
@@ -8,7 +8,6 @@ sound speed of only 5 sqrt(gH) or 2 sqrt(gH), the Wendland C2 kernel -- and
 records whether the run completes, the guard's cause if not, the largest density
 deviation, the energy check and the front error.  About 5 minutes on 2 cores.
 """
-import argparse
 import math
 import sys
 import time
@@ -17,8 +16,12 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[2]
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+from envelope import ROOT, Metrics, parse_args  # noqa: E402  (validation/ is not a package)
+
 SCENE = ROOT / "config" / "cases" / "dam_break_quasi2d.yaml"
+T_END = 0.3
 A = 0.1
 G_H = math.sqrt(9.81 * 0.2)
 CASES = {
@@ -41,12 +44,12 @@ def run(over):
     from solver import Simulation
 
     dx = A / 10
-    base = {"numerics.dx": dx, "run.t_end": 0.3, "domain.max": [0.6, 4 * dx, 0.3], "fluid.0.box.max": [0.1, 4 * dx, 0.2]}
+    base = {"numerics.dx": dx, "run.t_end": T_END, "domain.max": [0.6, 4 * dx, 0.3], "fluid.0.box.max": [0.1, 4 * dx, 0.2]}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         cfg = load_scene(SCENE, overrides={**base, **over})
     scene = build_scene(cfg)
-    sim = Simulation(scene, t_end=0.3, progress_interval_s=0)
+    sim = Simulation(scene, t_end=T_END, progress_interval_s=0)
     fr = []
     sim.add_callback(lambda s: fr.append((s.time, s.fluid.x[:, 0].max() + 0.5 * dx)), 0.0025)
     t0 = time.perf_counter()
@@ -65,30 +68,25 @@ def run(over):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--out", default="results/validation/stability")
-    args = ap.parse_args(argv)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    from shipwave.analysis.dam_break import write_metrics
-
-    rows = {}
+    args = parse_args(__doc__, "results/validation/stability", argv)
+    metrics = Metrics(args, __file__, scene=str(SCENE.relative_to(ROOT)), names=CASES, a_over_dx=10, t_end=T_END)
+    for name, over in metrics.selected(CASES):
+        row = run(over)
+        metrics.add(name, row, table_line(name, row))
     lines = ["| setting | status | steps | max \\|rho-rho0\\|/rho0 | max energy step increase / E0 | RMS(Z) | wall [s] |",
-             "|---|---|---|---|---|---|---|"]
-    for name, over in CASES.items():
-        m = run(over)
-        rows[name] = m
-        status = m["status"] if m["status"] == "completed" else f"stopped at t = {m['t_reached']:.3g} s: " + \
-            m["error"].split(": ", 1)[1].split(";")[0]
-        rms = "-" if m["rms_Z"] is None else f"{m['rms_Z']:.3f}"
-        de = "-" if m["energy_max_step_increase_rel"] is None else f"{m['energy_max_step_increase_rel']:.1e}"
-        dd = "-" if m["max_density_deviation"] is None else f"{m['max_density_deviation']:.3f}"
-        lines.append(f"| {name} | {status} | {m['steps']} | {dd} | {de} | {rms} | "
-                     f"{m['wall_time_s']:.0f} |")
-        print(lines[-1], flush=True)
-        write_metrics(out / "metrics.json", rows)
-    (out / "stability.md").write_text("\n".join(lines) + "\n")
+             "|---|---|---|---|---|---|---|"] + [table_line(k, m) for k, m in metrics.doc["rows"].items()]
+    (Path(args.out) / "stability.md").write_text("\n".join(lines) + "\n")
     return 0
+
+
+def table_line(name, m):
+    """The row of ``stability.md`` for one setting's metrics."""
+    status = m["status"] if m["status"] == "completed" else f"stopped at t = {m['t_reached']:.3g} s: " + \
+        m["error"].split(": ", 1)[1].split(";")[0]
+    rms = "-" if m["rms_Z"] is None else f"{m['rms_Z']:.3f}"
+    de = "-" if m["energy_max_step_increase_rel"] is None else f"{m['energy_max_step_increase_rel']:.1e}"
+    dd = "-" if m["max_density_deviation"] is None else f"{m['max_density_deviation']:.3f}"
+    return f"| {name} | {status} | {m['steps']} | {dd} | {de} | {rms} | {m['wall_time_s']:.0f} |"
 
 
 if __name__ == "__main__":

@@ -11,7 +11,6 @@ guard's cause and step; recorded: the largest density deviation, the hull's x-fo
 t sqrt(g/L) = 3-4 as Cw = F_x/(rho0 U^2 S / 2) with S the hull stage's wetted surface (half hull, half
 force), mass flux out/in over the same window, steps and wall time.
 """
-import argparse
 import json
 import sys
 import time
@@ -20,7 +19,10 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[2]
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+from envelope import ROOT, Metrics, parse_args  # noqa: E402  (validation/ is not a package)
+
 SCENE = ROOT / "config" / "cases" / "wigley_fn0.316.yaml"
 SCALE = 4.0
 T_END = 4.0
@@ -75,29 +77,14 @@ def run_case(name, over, out, threads):
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--out", type=Path, required=True)
-    p.add_argument("--json", type=Path, default=None, help="also write the rows here (the committed copy)")
-    p.add_argument("--threads", type=int, default=None)
-    p.add_argument("--only", nargs="*", default=None, help="run only these settings (names as in CASES)")
-    args = p.parse_args(argv)
-    rows = []
-    for name, over in CASES.items():
-        if args.only and name not in args.only:
-            continue
-        row = run_case(name, over, args.out / f"case{len(rows):02d}", args.threads)
-        rows.append(row)
-        print(json.dumps({k: row[k] for k in ("setting", "status", "steps", "max_density_deviation")}), flush=True)
-    from solver.io import write_json_atomic
-    from solver.io.run_record import cpu_model
-
-    doc = {"scene": str(SCENE.relative_to(ROOT)), "scale": SCALE, "t_end": T_END, "window": WINDOW,
-           "cpu": cpu_model(), "threads": args.threads, "rows": rows}
-    write_json_atomic(args.out / "metrics.json", doc)
-    if args.json:
-        write_json_atomic(args.json, doc)
+    args = parse_args(__doc__, "results/validation/stability/ship", argv,
+                      extra=lambda ap: ap.add_argument("--threads", type=int, default=None))
+    metrics = Metrics(args, __file__, scene=str(SCENE.relative_to(ROOT)), names=CASES, scale=SCALE, t_end=T_END,
+                      window=WINDOW)
+    for k, (name, over) in enumerate(metrics.selected(CASES)):
+        row = run_case(name, over, Path(args.out) / f"case{k:02d}", args.threads)
+        metrics.add(name, row, json.dumps({k: row[k] for k in ("setting", "status", "steps", "max_density_deviation")}))
     return 0
-
 
 
 if __name__ == "__main__":
