@@ -13,7 +13,8 @@ damping zones).
 boundary's rows are sources of the fluid's sums and never destinations.  ``ADDS_ROWS`` boundaries choose
 their rows at a neighbour-table build (:meth:`select_rows`), fill them at every stage
 (:meth:`load_rows`, after the fluid rows' EOS; :meth:`load_gradient`, after pass 1) and say how far they
-moved since the build (:meth:`displacement`).
+moved since the build (:meth:`displacement`); :meth:`imposed_sources` gives the rows it imposes to
+diagnostics that look at the fluid's neighbourhood.
 
 **Time loop.**  :meth:`start` (before the first step), :meth:`at_time` (the stage clock: each RK stage
 is evaluated at its own time), :meth:`at_rebuild` (between steps, at a rebuild: particle-count changes),
@@ -55,6 +56,12 @@ class Boundary:
     def displacement(self, rhs) -> float:
         """Largest distance a row of this boundary moved since the build [m]."""
         return 0.0
+
+    def imposed_sources(self):
+        """``(x, V)`` [m, m^3] of the rows this boundary imposes that are the fluid's neighbours without
+        being fluid, the same on every process (an open channel's buffers), or None: what a diagnostic
+        over the fluid's neighbourhood counts beside the fluid (the two-band surface count)."""
+        return None
 
     # ------------------------------------------------------------------ time loop
     def start(self, sim) -> None:

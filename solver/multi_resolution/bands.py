@@ -111,16 +111,9 @@ class TwoBandDiagnostics(Boundary):
 
 
 def imposed_sources(sim):
-    """``(x, V)`` of the run's imposed rows that are the fluid's neighbours without being fluid (an open
-    channel's buffers, the same on every process), or None."""
-    xs, Vs = [], []
-    for b in sim.boundaries:
-        state = getattr(b, "open", None)
-        if state is not None and hasattr(state, "imposed_state"):
-            x, _, rho, m = state.imposed_state()
-            xs.append(x)
-            Vs.append(m / rho)
-    return (np.concatenate(xs), np.concatenate(Vs)) if xs else None
+    """``(x, V)`` of the run's imposed rows that are the fluid's neighbours without being fluid (each
+    boundary's :meth:`~solver.boundaries.protocol.Boundary.imposed_sources`), or None."""
+    return join_sources(*(b.imposed_sources() for b in sim.boundaries))
 
 
 def body_interior(bodies, spacing, reach):

@@ -94,6 +94,11 @@ class OpenChannelBoundary(Boundary):
         xb, _, _, _ = self.open.imposed_state()
         return float(np.sqrt(((xb - self._buf_build) ** 2).sum(axis=1).max()))
 
+    def imposed_sources(self):
+        """The buffers' particles at ``open.time``: ``(x, V)`` (the fluid's neighbours, not fluid)."""
+        x, _, rho, m = self.open.imposed_state()
+        return x, m / rho
+
     def load_rows(self, rhs) -> None:
         """The buffer rows' imposed state at ``open.time`` and their ghosts, and the ramp's frame
         acceleration in the Gravity term."""
