@@ -32,7 +32,8 @@ from solver.io.run_record import cpu_model
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _sh(argv):
+def shipwave_command(argv):
+    """Run ``shipwave ARGV`` in this process (the library behind the CLI); stop the script if it fails."""
     from shipwave.cli import main
 
     code = main([str(a) for a in argv])
@@ -109,12 +110,12 @@ def main(argv=None):
     sets = [a for s in args.set for a in ("--set", s)]
     run_dir = Path(args.run_dir) if args.run_dir else out / "run"
     if args.run_dir is None:
-        _sh(["run", args.case, "--out", run_dir, "--scale", args.scale, "--quiet", *sets,
+        shipwave_command(["run", args.case, "--out", run_dir, "--scale", args.scale, "--quiet", *sets,
              *(["--threads", args.threads] if args.threads else [])])
     avg = list(args.average or cfg.extract.mean_window or [])
-    _sh(["extract", run_dir, "--out", out / "extract", *(["--average", *avg] if avg else [])])
+    shipwave_command(["extract", run_dir, "--out", out / "extract", *(["--average", *avg] if avg else [])])
     (out / "reference").mkdir(exist_ok=True)
-    _sh(["reference", "--scene", args.case, "--scene-scale", args.scale, *sets, "--out", out / "reference" / "michell.nc"])
+    shipwave_command(["reference", "--scene", args.case, "--scene-scale", args.scale, *sets, "--out", out / "reference" / "michell.nc"])
     wig = next(b for b in cfg.bodies if b.kind == "wigley")
     L, T = float(wig.param("length", 1.0)), float(wig.param("draft", 0.063))
     fn = cfg.open_boundaries.velocity / math.sqrt(cfg.physics.g * L)
@@ -132,7 +133,7 @@ def main(argv=None):
     metrics = {"case": cfg.name, "scene": str(args.case), "scale": args.scale, "froude_number": fn,
                "dx": cfg.numerics.dx, "D_over_dx": T / cfg.numerics.dx, "comparisons": {}}
     for kind, a in comps.items():
-        _sh(["compare", kind, *a, "--fn", f"{fn:.6g}", "--out", out / "compare" / kind, "--case", cfg.name])
+        shipwave_command(["compare", kind, *a, "--fn", f"{fn:.6g}", "--out", out / "compare" / kind, "--case", cfg.name])
         metrics["comparisons"][kind] = json.loads((out / "compare" / kind / "metrics.json").read_text())
     run = load_run(run_dir)
     rec = run.record

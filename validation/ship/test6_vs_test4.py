@@ -30,15 +30,10 @@ from pathlib import Path
 
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from run import shipwave_command  # noqa: E402  (validation/ is not a package; validation/ship/run.py)
+
 ROOT = Path(__file__).resolve().parents[2]
-
-
-def _sh(argv):
-    from shipwave.cli import main
-
-    code = main([str(a) for a in argv])
-    if code != 0:
-        raise SystemExit(f"validation/ship: shipwave {' '.join(map(str, argv))} exited {code}")
 
 
 def mean_map(run_dir, out, window, spacing):
@@ -46,7 +41,7 @@ def mean_map(run_dir, out, window, spacing):
     surface, e.g. inside the hull)."""
     import xarray as xr
 
-    _sh(["extract", run_dir, "--out", out, "--average", *window, "--spacing", spacing])
+    shipwave_command(["extract", run_dir, "--out", out, "--average", *window, "--spacing", spacing])
     with xr.open_dataset(Path(out) / "eta_mean.nc") as ds:
         return ds["x"].values, ds["y"].values, np.asarray(ds["eta"].values[0], dtype=float)
 
