@@ -202,6 +202,7 @@ class ParticleShifting(Boundary):
         self.last_max_shift = 0.0
         self._table = None
         self._eos = None
+        self._images = None  # (walls, their MirrorWalls for the shift's images): built once per walls
 
     def shift(self, fluid, kernel, h, dx, dt, walls=None, eos=None):
         """Shift ``fluid`` in place for a step of ``dt`` [s] (``walls`` and their ``eos``: the mirror
@@ -216,7 +217,9 @@ class ParticleShifting(Boundary):
         if walls is not None and n:  # the images, by the walls' own ghost code
             from .boundaries import MirrorWalls
 
-            images = MirrorWalls(walls.planes, walls.g)
+            if self._images is None or self._images[0] is not walls:  # its own ghost rows, not the run's
+                self._images = (walls, MirrorWalls(walls.planes, walls.g))
+            images = self._images[1]
             k = images.select(x, radius)
             xs, vs = np.concatenate((x, np.empty((k, 3)))), np.concatenate((v, np.empty((k, 3))))
             rhos, Vs = np.concatenate((rho, np.empty(k))), np.concatenate((V, np.empty(k)))
