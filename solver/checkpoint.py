@@ -70,7 +70,9 @@ def capture(obj) -> dict:
 
 
 def restore(obj, state: dict) -> None:
-    """Set ``obj``'s ``CHECKPOINT_STATE`` fields from :func:`capture`'s dict (components in place)."""
+    """Set ``obj``'s ``CHECKPOINT_STATE`` fields from :func:`capture`'s dict (components in place), then
+    call its ``after_restore()`` when it has one (e.g. to bring a field of an older checkpoint's form
+    up to date, once)."""
     for name in type(obj).CHECKPOINT_STATE:
         value = state[name]
         if isinstance(value, dict) and "@component" in value:
@@ -84,6 +86,9 @@ def restore(obj, state: dict) -> None:
             elif isinstance(old, dict) and isinstance(value, dict):  # e.g. timers: keys of this driver kept
                 value = {**old, **value}
             setattr(obj, name, value)
+    hook = getattr(obj, "after_restore", None)
+    if hook is not None:
+        hook()
 
 
 def _plain(value, where):

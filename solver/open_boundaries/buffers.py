@@ -147,6 +147,11 @@ class InflowBuffer(ImposedParticles):
         """The mass of one plane of lattice ``k`` [kg]."""
         return float(self._plane_m[k].sum())
 
+    def after_restore(self) -> None:
+        """``xi_up`` as a list of floats, one per lattice, whatever form the checkpoint held (an array; one
+        number in a checkpoint of a one-lattice buffer written before there were lattices)."""
+        self.xi_up = [float(v) for v in np.atleast_1d(self.xi_up)]
+
     def _add_plane(self, k, xi_x, ids) -> None:
         lat = self.lattices[k]
         xi = np.column_stack((np.full(lat.plane_size, xi_x), lat.section))
@@ -157,8 +162,6 @@ class InflowBuffer(ImposedParticles):
         """New planes upstream, lattice by lattice, while a lattice's upstream-most plane is >= one of its
         spacings past its ``x_first``; returns the count of particles created."""
         n0 = self.n
-        # (a checkpoint of a one-lattice buffer before there were lattices holds one number)
-        self.xi_up = [float(v) for v in np.atleast_1d(self.xi_up)]
         for k, lat in enumerate(self.lattices):
             # the small tolerance keeps a plane that is exactly one spacing past from waiting a step
             while self.xi_up[k] + S - lat.dx >= self.x_first[k] - 1e-9 * lat.dx:

@@ -109,3 +109,22 @@ def test_outflow_admits_with_hydrostatic_density_and_deletes_past_its_end():
 def test_buffer_planes_cover_the_support():
     assert buffer_planes(0.0399, 0.002, 0.01) == 6
     assert (buffer_planes(0.04, 0.0, 0.01) - 1.5) * 0.01 + 0.005 >= 0.04
+
+
+def test_restored_buffer_of_an_older_checkpoint_keeps_creating_planes():
+    """A checkpoint written before buffers held lattices stores ``xi_up`` as one number, and HDF5 gives
+    arrays back: ``restore`` brings it to one float per lattice once (``after_restore``), and the restored
+    buffer creates the same planes as the buffer it was captured from."""
+    from solver.checkpoint import capture, restore
+
+    ref, _, _ = _inflow()
+    state = capture(ref)
+    S = 2.5 * DX
+    n_ref = ref.create(S, IdAllocator(5000))
+    assert n_ref == 2 * ref.lattices[0].plane_size
+    for old_form in (float(state["xi_up"][0]), np.array(state["xi_up"])):
+        b, _, _ = _inflow()
+        restore(b, {**state, "xi_up": old_form})
+        assert isinstance(b.xi_up, list) and all(isinstance(v, float) for v in b.xi_up)
+        assert b.create(S, IdAllocator(5000)) == n_ref
+        np.testing.assert_array_equal(b.xi, ref.xi)
