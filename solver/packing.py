@@ -28,7 +28,12 @@ particles see their images as a complete support (as next to a mirror wall), and
 the level and mirrored with it (the images of their wet elements, not their dry parts), so a
 surface-piercing hull is packed up to the waterline.  Without a level the caller must keep the
 particles within a kernel support of any free surface fixed.
-The no-penetration safeguard of the bodies runs after each iteration.  A moved particle keeps the
+The no-penetration safeguard of the bodies runs after each iteration.  It tests each element's square
+footprint, and the equal-area squares of a mesh do not tile its surface (between two rectangular
+elements, around a triangle's corners), so a particle can pass into a body between two footprints.  After
+the safeguard the moved particles are therefore tested by the winding number of the closed bodies, and a
+particle found inside returns to where it was before the iteration: packing never puts a particle inside a
+body.  A moved particle keeps the
 hydrostatic relation of its density, ρ ← ρ + ρ0 g·δx / c0² (linear EOS), so the packed state starts as
 still water.
 """
@@ -89,7 +94,7 @@ def pack(scene, movable: np.ndarray, iterations: int = 60, step: float = STEP, m
     scene with the packed particles (same ids, masses, velocities; positions moved, densities shifted
     hydrostatically) and a JSON-able record: iterations, the movable count, the mismatch |ε h| over the
     movable particles (mean, p95, max) before and after, the largest and mean move [dx], the safeguard
-    count, wall time.  ``progress(iteration, eps_mean)`` is called after each iteration when given.
+    count, the moves undone because they ended inside a body, wall time.  ``progress(iteration, eps_mean)`` is called after each iteration when given.
     """
     if scene.bodies is None:
         raise ValueError("packing needs bodies (boundary-integral walls): a lattice is already packed "
@@ -110,16 +115,22 @@ def pack(scene, movable: np.ndarray, iterations: int = 60, step: float = STEP, m
     rhs = packing_scene(scene, surface_level).build_rhs()
     zero_v = np.zeros_like(x)
     corrections = 0
+    undone = 0
     eps = mismatch(scene, x, fluid.m, rhs)
     before = _stats(eps, movable, h)
     cap = max_step * dx
+    moving = np.nonzero(movable)[0]
     for it in range(iterations):
         move = -step * h * h * eps
         length = np.sqrt(np.einsum("ij,ij->i", move, move))
         move *= np.minimum(1.0, cap / np.maximum(length, 1e-300))[:, None]
         move[~movable] = 0.0
+        x_before = x[moving]
         x += move
         corrections += rhs.bodies.enforce_no_penetration(x, zero_v, rhs.bodies.SAFEGUARD_DX * dx)
+        entered = moving[scene.bodies.winding_number(x[moving]) > 0.5]  # through a gap between footprints
+        x[entered] = x_before[np.searchsorted(moving, entered)]
+        undone += entered.size
         eps = mismatch(scene, x, fluid.m, rhs)
         if progress is not None:
             progress(it + 1, float(np.linalg.norm(eps[movable], axis=1).mean() * h) if movable.any() else 0.0)
@@ -137,6 +148,7 @@ def pack(scene, movable: np.ndarray, iterations: int = 60, step: float = STEP, m
         "max_shift_over_dx": float(dist.max()),
         "mean_shift_over_dx": float(dist[movable].mean()) if movable.any() else 0.0,
         "wall_corrections": int(corrections),
+        "moves_into_bodies_undone": int(undone),
         "wall_time_s": wallclock.perf_counter() - t_wall,
     }
     return dataclasses.replace(scene, fluid=packed), record

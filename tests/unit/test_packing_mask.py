@@ -38,3 +38,25 @@ def test_blocks_of_different_tops_keep_their_surfaces_fixed():
     top = np.where(x[:, 0] < 0.15, 0.3, 0.26)
     assert np.array_equal(mask, near & (x[:, 2] < top - support))
     assert mask.any() and (near & ~mask).any()
+
+
+def test_packing_leaves_no_particle_inside_a_body():
+    """The safeguard's square footprints leave gaps between a box face's rectangular elements (two side
+    elements of the 4 dx plate, 0.0132 m apart, have half sizes 0.00613 and 0.00571 m); with the fill gap
+    0 the top layer next to the plate was packed into it through them (4 particles inside at t = 0,
+    validation/stability/thin_and_inside.py).  Moves that end inside a closed body are undone."""
+    import warnings
+
+    from shipwave.packing import pack_scene
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        cfg = load_scene(CASES / "thin_plate_tank.yaml",
+                         overrides={"numerics.body_fill_gap": 0.0, "packing": {"iterations": 60},
+                                    "bodies.0.box.min": [0.16, 0.0, 0.05], "bodies.0.box.max": [0.24, 0.08, 0.3]})
+    scene = build_scene(cfg)
+    assert (scene.bodies.winding_number(scene.fluid.x) > 0.5).sum() == 0
+    packed, record = pack_scene(scene, cfg, True)
+    assert record["moves_into_bodies_undone"] > 0  # the gaps are met here: the safeguard alone lets them in
+    assert (scene.bodies.winding_number(packed.fluid.x) > 0.5).sum() == 0
+    assert record["mismatch_after"]["mean"] < 0.5 * record["mismatch_before"]["mean"]

@@ -174,6 +174,7 @@ def run_case(case):
     if packing is not None:
         out["packing_wall_corrections"] = packing["wall_corrections"]
         out["packing_max_shift_over_dx"] = packing["max_shift_over_dx"]
+        out["packing_moves_into_body_undone"] = packing["moves_into_bodies_undone"]
     if side0 is not None:
         a, c = case["plane"]
         out["crossed_plate"] = int(sum(side0[i] != s for i, s in zip(f.id.tolist(), (f.x[:, a] > c).tolist())))
