@@ -48,7 +48,7 @@ ROWS = {
 
 def run_row(over, t_nondim=T_NONDIM):
     """One run; returns (metrics, config)."""
-    from shipwave.analysis.hydrostatic_tank import bottom_pressure
+    from shipwave.analysis.hydrostatic_tank import tank_metrics
     from shipwave.config import load_scene
     from shipwave.scenes import build_scene
     from solver import Simulation
@@ -74,10 +74,11 @@ def run_row(over, t_nondim=T_NONDIM):
     ke = np.array([r["kinetic_energy"] for r in sim.history]) / (0.5 * m.sum() * g * depth)
     out["kinetic_energy_windows"] = {f"{a}-{a + 5}": float(ke[(t >= a) & (t < a + 5)].mean())
                                      for a in range(0, int(t_nondim), 5)}
-    out["kinetic_energy_plateau_rel"] = float(ke[t >= 0.8 * t[-1]].mean())
     out["kinetic_energy_peak_rel"] = float(ke.max())
+    tank = tank_metrics(sim, depth, g, rho0)  # the plateau and bottom pressure as validation/hydrostatic_tank
+    out["kinetic_energy_plateau_rel"] = tank["kinetic_energy_plateau_rel"]
+    out["bottom_pressure_rel_error"] = tank["bottom_pressure_rel_error"]
     p = scene.eos.pressure(f.rho)
-    out["bottom_pressure_rel_error"] = bottom_pressure(f.x, f.rho, p, scene.dx, g) / (rho0 * g * depth) - 1.0
     bands = [b for b in sim.boundaries if b.name == "multi_resolution"]
     if bands:
         mr = bands[0].record(sim)
