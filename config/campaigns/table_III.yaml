@@ -6,8 +6,8 @@
 # the seed's columns beside ours at the scale run, with our error and wall time) -> report.
 # Scale 8 (dx/L = 0.02, D/dx = 3.15) is the coarsest at which both domains are whole numbers of dx:
 # Test4 35 k particles (~10-20 min on 2 cores), Test5 133 k (~2 h; see the headers of config/cases/test4.yaml,
-# test5.yaml for the finer scales).  Test6 (two bands: a fine band of 5 layers at 0.0133 over Test4's 0.02)
-# 53 k particles before the hull; Test7 is a cluster case, not run here.
+# test5.yaml for the finer scales).  Test6 (two bands: a fine band of 7 layers at 0.0133 over Test4's 0.02)
+# 59 k particles with the hull; Test7 is a cluster case, not run here.
 solver: {threads: 2}
 cases:
   test4:
@@ -30,9 +30,10 @@ cases:
     scene: config/cases/test6.yaml
     scales: [8]
     # the band must hold one kernel support (4 fine layers of 0.0133) at this scale, the seed's 0.25 D is 1.2;
-    # 5 layers reach below the draft (0.063): with 4 the flow under the hull brought 57 coarse particles
-    # within 2h of the surface behind it, with 5 23 (docs/validation.md, Test6)
-    set: {multi_resolution.band_depth: 0.06666666666666667}
+    # the flow under the hull lifts coarse particles behind it: within 2h of the surface 57 / 23 / 2 / 0 with
+    # 4 / 5 / 6 / 7 layers; 7 (1.5 drafts) keeps the surface fine at 2.66x fewer pairs than all-fine
+    # (docs/validation.md, Test6)
+    set: {multi_resolution.band_depth: 0.09333333333333334}
     checkpoint_interval: 0.5
     compare:
       # Test4's window (above); the pattern of Test6 against Test4's is docs/validation.md's comparison

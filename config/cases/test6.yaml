@@ -8,7 +8,7 @@
 #
 # The band must hold at least one kernel support 3h = 4 fine layers: 0.25 D = 0.0158 does at --scale 1 and 2
 # (9 and 5 layers); at a coarser scale give the band with --set multi_resolution.band_depth=4*dx or more
-# (config/campaigns/table_III.yaml runs scale 8 with 5 layers, 0.0667, below the draft).  Time mean over t = 3..4.
+# (config/campaigns/table_III.yaml runs scale 8 with 7 layers, 0.0933, 1.5 drafts).  Time mean over t = 3..4.
 #
 #   --scale   fine dx   coarse dx   band (layers)    particles before the hull: fine + coarse   steps to t = 4
 #   8         0.0133    0.02        0.0667 (5)       28 200 + 25 200 = 53 k                     ~ 820

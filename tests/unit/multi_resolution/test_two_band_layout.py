@@ -143,12 +143,17 @@ def test_seed_two_band_cases(name, fine):
 
 
 def test_test6_coarse_band_is_test4_lattice_at_scale_8():
-    """At the Table III campaign's scale (8, its band of 5 fine layers) Test6's coarse particles lie on Test4's
-    lattice in x and y (0.02), the seed's 'same discretisation of the low-resolution region'."""
-    cfg = load_scene(CASES / "test6.yaml", scale=8, overrides={"multi_resolution.band_depth": 5 * 0.02 / 1.5})
+    """At the Table III campaign's scale (8, with its band of fine layers) Test6's coarse particles lie on
+    Test4's lattice in x and y (0.02), the seed's 'same discretisation of the low-resolution region'."""
+    import yaml
+
+    campaign = yaml.safe_load((CASES.parent / "campaigns" / "table_III.yaml").read_text())
+    band = campaign["cases"]["test6"]["set"]["multi_resolution.band_depth"]
+    assert band / (0.02 / 1.5) == pytest.approx(round(band / (0.02 / 1.5)))  # whole fine layers
+    cfg = load_scene(CASES / "test6.yaml", scale=8, overrides={"multi_resolution.band_depth": band})
     cb = build_scene(cfg).channel.coarse_band
     assert cb.spacing[0] == pytest.approx(0.02) and cb.spacing[1] == pytest.approx(0.02)
-    assert cb.z_interface == pytest.approx(-5 * 0.02 / 1.5)
+    assert cb.z_interface == pytest.approx(-band)
 
 
 def test_relaxation_with_two_bands_and_a_body_is_refused():
