@@ -12,7 +12,9 @@ thread count, the plain reference gather of ``benchmarks/reference_gather.py`` o
 (int64 CSR within the support, ``math.exp`` in the loop) with the solver's passes' speed as a ratio of
 it: the yardstick every tuning is measured against, on whichever CPU runs it (its model is recorded).
 The two passes and the reference's two run in alternation, ``--repeats`` rounds; each ratio is the
-median of the rounds' ratios, so a drift of the machine's speed does not enter it.
+median of the rounds' ratios, so a drift of the machine's speed does not enter it.  Pass 2 also runs with
+its parameters as an array (the form the passes took before ``RightHandSide.pass_params``): its speed
+ratio and the vector gathers of both compiled forms are in the JSON.
 """
 import argparse
 import json
@@ -37,6 +39,12 @@ def _exp_loop(m):
     return s
 
 
+def pass2_gathers(fp):
+    """Vector gather instructions in pass 2's machine code per form of the parameters (``inspect_asm`` of
+    each compiled signature, the parfor kernel included): ``{"tuple": n, "array": n}``."""
+    return {("tuple" if "Tuple" in str(sig) else "array"): asm.count("vgather") for sig, asm in fp.inspect_asm().items()}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--n-side", type=int, default=40)
@@ -57,6 +65,7 @@ def main(argv=None):
     grad = rng.normal(size=(n, 3))
     k = get_kernel("gaussian")
     fp, par = seed_pass2(h, cs["c0"], cs["rho0"])
+    par_array = np.array(par)
     gp = make_gradient_pass(k.grad_factor)
     drho, acc = np.zeros(n), np.zeros((n, 3))
     npairs, fb, g2 = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int8), np.zeros((n, 3))
@@ -83,6 +92,9 @@ def main(argv=None):
             t = interleaved_times({
                 "pass1": lambda: gp(n, x, rho, V, *tab.arrays(), 1 / h, R * R, g2, fb),
                 "pass2": lambda: fp(n, x, v, rho, p, V, grad, *tab.arrays(), 1 / h, R * R, par, drho, acc, npairs),
+                # the parameters as an array, as the passes took them before RightHandSide.pass_params
+                "pass2_parameter_array": lambda: fp(n, x, v, rho, p, V, grad, *tab.arrays(), 1 / h, R * R, par_array,
+                                                    drho, acc, npairs),
                 "reference_pass1": ref_calls["pass1"], "reference_pass2": ref_calls["pass2"]}, args.repeats)
             t1, t2 = statistics.median(t["pass1"]), statistics.median(t["pass2"])
             for name in ref_t:
@@ -98,12 +110,14 @@ def main(argv=None):
                          # pair rates' ratio per round (the two codes a second apart), median over rounds
                          "pass1_over_reference": median_ratio(t["reference_pass1"], t["pass1"]) * P / ref_pairs,
                          "pass2_over_reference": median_ratio(t["reference_pass2"], t["pass2"]) * P / ref_pairs,
+                         "pass2_tuple_over_parameter_array": median_ratio(t["pass2_parameter_array"], t["pass2"]),
                          "rounds": args.repeats})
         reference[nt] = {f"{name}_Mpairs_s": ref_pairs / statistics.median(ts) / 1e6 for name, ts in ref_t.items()}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps({"command": "python benchmarks/bench_passes.py " + " ".join(argv or sys.argv[1:]),
                                           "cpu": cpu_model(), "cpu_flags": cpu_vector_flags(),
                                           "compiled_for": compiled_code_target(), "scalar_exp_ns": exp_ns,
+                                          "pass2_vector_gathers": pass2_gathers(fp),
                                           "reference_gather": reference, "rows": rows}, indent=2))
     print(f"scalar exp: {exp_ns:.1f} ns;  n = {n}, pairs/particle = {rows[0]['pairs_per_particle']:.0f}")
     print("| threads | skin | candidates/pair | build [s] | pass 1 [Mpairs/s] | pass 2 [Mpairs/s] | both [Mpairs/s] | "

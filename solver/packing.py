@@ -94,7 +94,8 @@ def pack(scene, movable: np.ndarray, iterations: int = 60, step: float = STEP, m
     scene with the packed particles (same ids, masses, velocities; positions moved, densities shifted
     hydrostatically) and a JSON-able record: iterations, the movable count, the mismatch |ε h| over the
     movable particles (mean, p95, max) before and after, the largest and mean move [dx], the safeguard
-    count, the moves undone because they ended inside a body, wall time.  ``progress(iteration, eps_mean)`` is called after each iteration when given.
+    count, the moves undone because they ended inside a body, wall time.  ``progress(iteration, eps_mean)``
+    is called after each iteration when given.
     """
     if scene.bodies is None:
         raise ValueError("packing needs bodies (boundary-integral walls): a lattice is already packed "
@@ -128,9 +129,9 @@ def pack(scene, movable: np.ndarray, iterations: int = 60, step: float = STEP, m
         x_before = x[moving]
         x += move
         corrections += rhs.bodies.enforce_no_penetration(x, zero_v, rhs.bodies.SAFEGUARD_DX * dx)
-        entered = moving[scene.bodies.winding_number(x[moving]) > 0.5]  # through a gap between footprints
-        x[entered] = x_before[np.searchsorted(moving, entered)]
-        undone += entered.size
+        inside = scene.bodies.winding_number(x[moving]) > 0.5  # entered through a gap between footprints
+        x[moving[inside]] = x_before[inside]
+        undone += int(inside.sum())
         eps = mismatch(scene, x, fluid.m, rhs)
         if progress is not None:
             progress(it + 1, float(np.linalg.norm(eps[movable], axis=1).mean() * h) if movable.any() else 0.0)

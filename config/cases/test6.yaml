@@ -11,7 +11,7 @@
 # (config/campaigns/table_III.yaml runs scale 8 with 7 layers, 0.0933, 1.5 drafts).  Time mean over t = 3..4.
 #
 #   --scale   fine dx   coarse dx   band (layers)    particles before the hull: fine + coarse   steps to t = 4
-#   8         0.0133    0.02        0.0667 (5)       28 200 + 25 200 = 53 k                     ~ 820
+#   8         0.0133    0.02        0.0933 (7)       39 480 + 20 160 = 60 k                     ~ 820
 #   2         0.0033    0.005       0.0167 (5)       0.45 M + 1.98 M = 2.4 M                    ~ 3 300
 #   1         0.0017    0.0025      0.0150 (9)       3.3 M + 15.8 M = 19.1 M (the seed: 22 M)   ~ 6 600
 # (counts: the layout of shipwave.scenes.two_band_fluid; steps: dt ~ 0.0049 measured at scale 8, x scale)

@@ -173,8 +173,8 @@ class RightHandSide:
 
         A tuple is passed by value, so each ``par[offset]`` is a register; an array's elements are
         loads that LLVM cannot hoist out of the neighbour loop's support test, and where it vectorises
-        the loop it gathers them for every pair (pass 2 about 10 % slower, bit-identical results;
-        ``benchmarks/bench_passes.py``)."""
+        the loop it gathers them for every pair (bit-identical results, pass 2 7-9 % slower:
+        ``pass2_tuple_over_parameter_array`` of ``benchmarks/bench_passes.py``)."""
         return tuple(self.params.tolist())
 
     def boundary(self, name):

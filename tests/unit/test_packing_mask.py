@@ -41,10 +41,11 @@ def test_blocks_of_different_tops_keep_their_surfaces_fixed():
 
 
 def test_packing_leaves_no_particle_inside_a_body():
-    """The safeguard's square footprints leave gaps between a box face's rectangular elements (two side
-    elements of the 4 dx plate, 0.0132 m apart, have half sizes 0.00613 and 0.00571 m); with the fill gap
-    0 the top layer next to the plate was packed into it through them (4 particles inside at t = 0,
-    validation/stability/thin_and_inside.py).  Moves that end inside a closed body are undone."""
+    """The safeguard's square footprints (half side sqrt(area)/2) leave gaps between a box face's
+    rectangular elements: along the 4 dx plate's side face, neighbouring elements lie further apart than
+    their half sides add up to.  With the fill gap 0 the layer under the surface next to the plate was
+    packed into it through them (4 particles inside at t = 0, validation/stability/thin_and_inside.py).
+    Moves that end inside a closed body are undone."""
     import warnings
 
     from shipwave.packing import pack_scene
@@ -55,6 +56,12 @@ def test_packing_leaves_no_particle_inside_a_body():
                          overrides={"numerics.body_fill_gap": 0.0, "packing": {"iterations": 60},
                                     "bodies.0.box.min": [0.16, 0.0, 0.05], "bodies.0.box.max": [0.24, 0.08, 0.3]})
     scene = build_scene(cfg)
+    e = scene.bodies
+    side = np.nonzero(e.normal[:, 0] < -0.99)[0]  # the face x = 0.16
+    column = side[np.abs(e.centroid[side, 1] - e.centroid[side[0], 1]) < 1e-9]
+    column = column[np.argsort(e.centroid[column, 2])]
+    gaps = np.diff(e.centroid[column, 2]) - (e.half[column[1:]] + e.half[column[:-1]])
+    assert gaps.max() > 0.0  # a strip of the face that no footprint covers
     assert (scene.bodies.winding_number(scene.fluid.x) > 0.5).sum() == 0
     packed, record = pack_scene(scene, cfg, True)
     assert record["moves_into_bodies_undone"] > 0  # the gaps are met here: the safeguard alone lets them in

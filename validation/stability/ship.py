@@ -81,8 +81,8 @@ def main(argv=None):
                       extra=lambda ap: ap.add_argument("--threads", type=int, default=None))
     metrics = Metrics(args, __file__, scene=str(SCENE.relative_to(ROOT)), names=CASES, scale=SCALE, t_end=T_END,
                       window=WINDOW)
-    for k, (name, over) in enumerate(metrics.selected(CASES)):
-        row = run_case(name, over, Path(args.out) / f"case{k:02d}", args.threads)
+    for i, (name, over) in enumerate(metrics.selected(CASES)):
+        row = run_case(name, over, Path(args.out) / f"case{i:02d}", args.threads)
         metrics.add(name, row, json.dumps({k: row[k] for k in ("setting", "status", "steps", "max_density_deviation")}))
     return 0
 
