@@ -24,7 +24,6 @@ layer and of the highest coarse layer, and the largest of one particle, in fine 
 and the coarse particles within 2h of the free surface.  The acceptance: jump <= 0.5 % of rho0 g H, drift <= 0.5 dx, plateau <= 2 x the
 single-resolution run's.
 """
-import argparse
 import json
 import math
 import sys
@@ -34,6 +33,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "validation" / "stability"))
+from envelope import Metrics, parse_args  # noqa: E402  (the shared --out/--json/--only and metrics document)
+
 SCENE = ROOT / "config" / "cases" / "hydrostatic_tank.yaml"
 FOOTPRINT = 0.1
 T_NONDIM = 50.0  # as validation/hydrostatic_tank: the cubic lattice rearranges at t sqrt(g/H) ~ 20-30
@@ -110,34 +112,20 @@ def run_row(over, t_nondim=T_NONDIM):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--out", default="results/validation/multi_resolution/tank")
-    ap.add_argument("--json", default=None, help="also write the metrics here (rows merged into an existing file)")
-    ap.add_argument("--only", nargs="*", default=None, help="row names (default: all)")
-    ap.add_argument("--t-nondim", type=float, default=T_NONDIM, help="run length, t sqrt(g/H) (a quick look)")
-    args = ap.parse_args(argv)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    from solver.io.run_record import cpu_model  # the CPU in the JSON (machines differ)
-
-    target = Path(args.json) if args.json else out / "metrics.json"
-    doc = json.loads(target.read_text()) if target.is_file() else {}
-    doc.update(scene="config/cases/hydrostatic_tank.yaml", footprint_m=FOOTPRINT, t_sqrt_g_over_H=args.t_nondim,
-               band=BAND, cpu=cpu_model(), command="python validation/multi_resolution/tank.py --json "
-               "validation/multi_resolution/metrics.json")
-    rows = doc.setdefault("rows", {})
-    for name in args.only or ROWS:
-        metrics, _ = run_row(ROWS[name], args.t_nondim)
-        rows[name] = metrics
-        print(name, json.dumps({k: v for k, v in metrics.items() if not isinstance(v, dict)}), flush=True)
-        target.parent.mkdir(parents=True, exist_ok=True)
-        target.write_text(json.dumps(doc, indent=2) + "\n")
+    args = parse_args(__doc__, "results/validation/multi_resolution/tank", argv, extra=lambda ap: ap.add_argument(
+        "--t-nondim", type=float, default=T_NONDIM, help="run length, t sqrt(g/H) (a quick look)"))
+    metrics = Metrics(args, __file__, scene=str(SCENE.relative_to(ROOT)), names=ROWS, footprint_m=FOOTPRINT,
+                      t_sqrt_g_over_H=args.t_nondim, band=BAND)
+    for name, case in metrics.selected(ROWS):
+        row, _ = run_row(case, args.t_nondim)
+        metrics.add(name, row, f"{name} {json.dumps({k: v for k, v in row.items() if not isinstance(v, dict)})}")
+    rows = metrics.doc["rows"]
     single = rows.get("single", {}).get("kinetic_energy_plateau_rel")
     if single:
         for r in rows.values():
             if r.get("kinetic_energy_plateau_rel") is not None:
                 r["kinetic_energy_plateau_over_single"] = r["kinetic_energy_plateau_rel"] / single
-        target.write_text(json.dumps(doc, indent=2) + "\n")
+        metrics.write()
     return 0
 
 
