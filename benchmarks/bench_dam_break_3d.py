@@ -16,8 +16,9 @@ For each thread count: one warm-up run (JIT compilation excluded), then
 * simulated-time throughput: particles x (simulated time / (h/c0)) per wall second;
 * CPU steal time seen during the runs (/proc/stat), since this machine is shared;
 * in the same process, the reference gather of ``benchmarks/reference_gather.py`` (the two passes in the
-  plainest numba form) on the pass benchmark's jittered cube of 48^3 particles (223 neighbours), and the
-  full right-hand side's pair rate over the reference's rate for both passes;
+  plainest numba form) on the pass benchmark's jittered cube of 48^3 particles (223 neighbours), timed in
+  every round right after shipwave's runs at the same thread count, and the full right-hand side's pair
+  rate over the reference's rate for both passes (the median of the rounds' ratios);
 * the CPU model, its vector flags and the instruction set the code was compiled for (``NUMBA_CPU_NAME``).
 Prints a markdown table and writes the JSON.
 """
@@ -102,49 +103,55 @@ def main(argv=None):
     ap.add_argument("--reuse-table", action="store_true", help="rebuild only when a particle moved > skin/2")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "dam_break_3d.json"))
     ap.add_argument("--rounds", type=int, default=1,
-                    help="alternate shipwave's and PySPH's runs this many times (the ratio is the median of the rounds')")
+                    help="alternate shipwave's, the reference gather's and PySPH's runs this many times "
+                         "(each ratio is the median of the rounds')")
     ap.add_argument("--with-pysph", action="store_true",
                     help="also run PySPH's dam_break_3d in this run (needs benchmarks/.venv-pysph: "
                          "bash benchmarks/pysph/setup_venv.sh) and report both side by side")
     args = ap.parse_args(argv)
     import numba
 
+    from reference_gather import jittered_cube, median_time, reference_calls
+
+    from solver.io.run_record import compiled_code_target, cpu_model, cpu_vector_flags
+
+    ref_pairs, ref_calls = reference_calls(jittered_cube(48)[0])
     runs = {nt: [] for nt in args.threads}
+    ref_rounds = {nt: [] for nt in args.threads}
     pysph_rounds = []
     for rnd in range(args.rounds):
-        # each round: shipwave's repeats per thread count, then PySPH's, so that the per-round ratio
-        # compares two runs minutes apart rather than the two ends of a long benchmark
+        # each round: shipwave's repeats and the reference gather's per thread count, then PySPH's, so
+        # that a per-round ratio compares runs seconds or minutes apart rather than the two ends of a
+        # long benchmark (the machine's speed drifts)
         for nt in args.threads:
             numba.set_num_threads(nt)
             if rnd == 0:
                 one_run(args.dx, 2, args.skin)  # warm-up: compilation and first-touch allocation
             runs[nt].append([one_run(args.dx, args.steps, args.skin, not args.reuse_table)
                              for _ in range(args.repeats)])
+            ref_rounds[nt].append({f"{name}_Mpairs_s": ref_pairs / median_time(fn, args.repeats) / 1e6
+                                   for name, fn in ref_calls.items()})
         if args.with_pysph:
             pysph_rounds.append(run_pysph(args.threads))
-    results = {}
+    results, reference = {}, {}
     for nt in args.threads:
         flat = [r for rr in runs[nt] for r in rr]
         med = {k: statistics.median(r[k] for r in flat) for k in flat[0] if isinstance(flat[0][k], (int, float))}
         med["timers_s"] = flat[0]["timers_s"]
         med["repeats"] = [{k: r[k] for k in ("step_s", "pairs_per_s", "steal_fraction")} for r in flat]
+        # both passes of the reference in the same proportion as the right-hand side's: one of each
+        both = [2.0 / (1.0 / ref["pass1_Mpairs_s"] + 1.0 / ref["pass2_Mpairs_s"]) for ref in ref_rounds[nt]]
+        per_round = [statistics.median(r["pairs_per_s"] for r in rr) / 1e6 / b for rr, b in zip(runs[nt], both)]
+        med["reference_gather_both_passes_Mpairs_s"] = statistics.median(both)
+        med["over_reference_per_round"] = per_round
+        med["over_reference"] = statistics.median(per_round)
+        reference[str(nt)] = {k: statistics.median(ref[k] for ref in ref_rounds[nt]) for k in ref_rounds[nt][0]}
         if pysph_rounds:
             per_round = [statistics.median(r["pairs_per_s"] for r in rr) / ps[str(nt)]
                          for rr, ps in zip(runs[nt], pysph_rounds)]
             med["over_pysph_per_round"] = per_round
             med["over_pysph"] = statistics.median(per_round)
         results[str(nt)] = med
-    from reference_gather import jittered_cube, reference_rates
-
-    from solver.io.run_record import compiled_code_target, cpu_model, cpu_vector_flags
-
-    reference = reference_rates(jittered_cube(48)[0], args.threads, args.repeats)
-    for nt, r in results.items():
-        ref = reference[int(nt)]
-        # both passes of the reference in the same proportion as the right-hand side's: one of each
-        both = 2.0 / (1.0 / ref["pass1_Mpairs_s"] + 1.0 / ref["pass2_Mpairs_s"])
-        r["reference_gather_both_passes_Mpairs_s"] = both
-        r["over_reference"] = r["pairs_per_s"] / 1e6 / both
     out = {
         "benchmark": "3D dam break (config/cases/dam_break_3d.yaml), gaussian kernel, h/dx = 1.33, RK4",
         "command": "python " + " ".join([os.path.relpath(__file__, ROOT)] + (argv or sys.argv[1:])),
@@ -156,7 +163,7 @@ def main(argv=None):
         "cpu": cpu_model(),
         "cpu_flags": cpu_vector_flags(),
         "compiled_for": compiled_code_target(),
-        "reference_gather": {str(k): v for k, v in reference.items()},
+        "reference_gather": reference,
         "peak_rss_bytes": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024,
         "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
         "threads": results,

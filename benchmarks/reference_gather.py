@@ -28,7 +28,7 @@ from solver.rhs.gradient_pass import LAMBDA_MIN, MIN_NEIGHBOURS
 from solver.rhs.linalg3 import sym3_inverse, sym3_min_eigenvalue
 
 __all__ = ["csr_neighbours", "reference_pass1", "reference_pass2", "jittered_cube", "seed_pass2", "median_time",
-           "interleaved_times", "median_ratio", "reference_calls", "reference_rates"]
+           "interleaved_times", "median_ratio", "reference_calls"]
 
 
 def jittered_cube(n_side, dx=0.01, h_over_dx=1.33, jitter=0.05, seed=0, c0=20.0, rho0=1000.0):
@@ -206,15 +206,3 @@ def reference_calls(case, grad=None):
     pairs = int(np.diff(start).sum()) - n
     return pairs, {"pass1": lambda: reference_pass1(x, rho, V, start, nbr, h, gr, fbr),
                    "pass2": lambda: reference_pass2(x, v, rho, p, V, grad, start, nbr, h, dhc, ahc, drr, acr)}
-
-
-def reference_rates(case, threads, repeats, grad=None):
-    """The reference gather's pair rates on ``case`` (:func:`jittered_cube`) per thread count:
-    ``{nt: {"pass1_Mpairs_s", "pass2_Mpairs_s"}}`` (over the median time of ``repeats`` calls; numba's
-    thread count is left at the last of ``threads``)."""
-    pairs, calls = reference_calls(case, grad)
-    out = {}
-    for nt in threads:
-        numba.set_num_threads(nt)
-        out[nt] = {f"{name}_Mpairs_s": pairs / median_time(fn, repeats) / 1e6 for name, fn in calls.items()}
-    return out
