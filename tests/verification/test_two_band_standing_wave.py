@@ -162,8 +162,8 @@ def test_two_band_period_and_decay_as_measured(runs):
     assert 0.5 * MEASURED["two-band gamma / single"] < ratio < 2 * MEASURED["two-band gamma / single"]
 
 
-@pytest.mark.xfail(strict=True, reason="the two-band layout shortens the period: -12 % at this size, -2.6 % at "
-                   "H/dx = 20, -1.7 % at H/dx = 30 (validation/multi_resolution/standing_wave_metrics.json)")
+@pytest.mark.xfail(strict=True, reason="the two-band layout at ratio 1.5 shortens the period: -12 % at this size, "
+                   "-2.6 / -1.7 / -1.24 % at H/dx = 20 / 30 / 50 (validation/multi_resolution/standing_wave_metrics.json)")
 def test_two_band_period_within_one_percent_of_single(runs):
     diff, _ = sw.period_difference(runs[TWO_BAND], runs[SINGLE])
     assert abs(diff) <= sw.TARGET

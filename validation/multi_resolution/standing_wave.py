@@ -1,7 +1,7 @@
 """Two-band standing wave: the period of a sloshing tank's first mode with the band interface under the wave.
 
-Usage (from the repository root; the 20 rows take ~25 min on 2 idle cores, the longest, one resolution at
-H/dx = 30, 7 min; each row's wall_time_s in the JSON; ``--only NAME ...`` runs some, ``--only`` alone
+Usage (from the repository root; the 24 rows take ~65 min on 2 idle cores, the longest, one resolution at
+H/dx = 50, 24 min; each row's wall_time_s in the JSON; ``--only NAME ...`` runs some, ``--only`` alone
 recomputes the comparisons):
 
     python validation/multi_resolution/standing_wave.py --out results/validation/multi_resolution/standing_wave \\
@@ -27,8 +27,9 @@ omega^2 = g k tanh kH, T = 2 pi / omega = 0.7474 s.
   layers under the surface, coarse ones about 1.5 dx apart below (the interface at z = 0.75 H, where the
   wave's horizontal velocity is still 0.71 of its surface value: the coarse band carries most of the
   flow); one h everywhere; and the band 8 dx deep (the still-water tank's, validation/multi_resolution/tank.py);
-* the resolution: H/dx = 30 (the band 8 layers, 0.053 m) and H/dx = 10 (the CI size and length,
-  tests/verification/test_two_band_standing_wave.py; also at a/H = 0.025);
+* the resolution: H/dx = 30 (the band 8 layers, 0.053 m), H/dx = 50 (13 layers, 0.052 m) and H/dx = 10
+  (the CI size and length, tests/verification/test_two_band_standing_wave.py; also at a/H = 0.025);
+* the coarse spacing 1.33 dx instead of the seed's 1.5 dx (h/dx_coarse = 1.0) at H/dx = 20 and 30;
 * the kernel's width against the coarse spacing: h/dx = 2 (Gaussian; h/dx_coarse = 1.33, 3.4 times the
   neighbours) and the Wendland C2 kernel at h/dx = 2 (support 2h = 4 dx, the default's neighbour count),
   each in both layouts; one resolution at the coarse band's h/dx (Gaussian 1.33/1.5 = 0.887 at H/dx = 13
@@ -45,7 +46,8 @@ nu = alpha h c0 / 10 (the density diffusion and the surface add to the scheme's)
 
 **Result** (standing_wave_metrics.json): the acceptance is not met.  The two-band period is shorter than
 the single-resolution one's by 2.6 % at H/dx = 20 (2.2 % with the band 8 dx deep), 1.7 % at H/dx = 30,
-12 % at H/dx = 10, and the wave decays 2.2-3 times faster.  Not the amplitude (halving a moves the
+1.24 % at H/dx = 50, 12 % at H/dx = 10, and the wave decays 2.2-3 times faster; at ratio 1.33 by 1.0 % at
+H/dx = 20 and 0.65 % at H/dx = 30 (within the target), decaying 1.2-1.3 times faster.  Not the amplitude (halving a moves the
 two-band period by -0.17 +- 0.32 %) nor the measurement (the modal fit agrees to 0.06 %).  A lattice whose
 kernel is narrow against its spacing is the main part: one resolution at the coarse band's h/dx = 0.887 is
 3.0 % short at H/dx = 20 (4.7 % at H/dx = 13), the Wendland kernel at h/dx = 1.333 3.6 %; widening the
@@ -97,6 +99,12 @@ ROWS = {
     # the resolution: H/dx = 30 with the band about as deep as at H/dx = 20 (8 layers, 0.053 m)
     "single, H/dx = 30": {"n": 30},
     "two-band, H/dx = 30, band 8 dx": {"n": 30, "two_band": True, "band_layers": 8},
+    # and H/dx = 50 (the band 13 layers, 0.052 m): does the gap keep closing with dx?
+    "single, H/dx = 50": {"n": 50},
+    "two-band, H/dx = 50, band 13 dx": {"n": 50, "two_band": True, "band_layers": 13},
+    # the coarse spacing 1.33 dx (h/dx_coarse = 1.0 in x and z; the slab's 3 fine layers in y stay 2 coarse ones)
+    "two-band, H/dx = 20, ratio 1.33": {"n": 20, "two_band": True, "ratio": 1.33},
+    "two-band, H/dx = 30, band 8 dx, ratio 1.33": {"n": 30, "two_band": True, "band_layers": 8, "ratio": 1.33},
     # H/dx = 10, 3 periods: the CI size and length (tests/verification/test_two_band_standing_wave.py runs
     # the first two), then the wider kernels (the band 3h = 6 fine layers deep) and the amplitude halved
     "single, H/dx = 10": {"n": 10, "periods": CI_PERIODS},
@@ -124,6 +132,10 @@ COMPARISONS = {
                                                        "single, H/dx = 20, Wendland C2 h/dx = 2"),
     "two-band / single, H/dx = 20, h/dx = 2": ("two-band, H/dx = 20, h/dx = 2", "single, H/dx = 20, h/dx = 2"),
     "two-band band 8 dx / single, H/dx = 30": ("two-band, H/dx = 30, band 8 dx", "single, H/dx = 30"),
+    "two-band band 13 dx / single, H/dx = 50": ("two-band, H/dx = 50, band 13 dx", "single, H/dx = 50"),
+    "two-band ratio 1.33 / single, H/dx = 20": ("two-band, H/dx = 20, ratio 1.33", "single, H/dx = 20"),
+    "two-band band 8 dx ratio 1.33 / single, H/dx = 30": ("two-band, H/dx = 30, band 8 dx, ratio 1.33",
+                                                          "single, H/dx = 30"),
     "two-band / single, H/dx = 10": ("two-band, H/dx = 10", "single, H/dx = 10"),
     "two-band / single, H/dx = 10, h/dx = 2": ("two-band, H/dx = 10, h/dx = 2", "single, H/dx = 10, h/dx = 2"),
     "two-band / single, H/dx = 10, Wendland C2 h/dx = 2": ("two-band, H/dx = 10, Wendland C2 h/dx = 2",
@@ -145,7 +157,8 @@ def overrides(case):
     if case.get("kernel") is not None:
         over["numerics.kernel"] = case["kernel"]
     if case.get("two_band"):
-        over["multi_resolution"] = {"band_depth": case.get("band_layers", BAND_LAYERS) * dx, "ratio": RATIO}
+        over["multi_resolution"] = {"band_depth": case.get("band_layers", BAND_LAYERS) * dx,
+                                    "ratio": case.get("ratio", RATIO)}
     return over
 
 
