@@ -29,6 +29,7 @@ import platform
 import resource
 import statistics
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -199,10 +200,11 @@ def run_pysph(threads):
     if not py.exists():
         raise SystemExit("--with-pysph: benchmarks/.venv-pysph is missing; create it with "
                          "'bash benchmarks/pysph/setup_venv.sh' (about 7 minutes).")
-    res = ROOT / "benchmarks" / "results" / "pysph_dam_break_3d.json"
-    subprocess.run([str(py), str(ROOT / "benchmarks" / "pysph" / "run_pysph_dam_break_3d.py"), "--reps", "3",
-                    "--threads", *map(str, threads), "--out", str(res)], check=True)
-    data = json.loads(res.read_text())
+    with tempfile.TemporaryDirectory() as tmp:  # not the standalone run's committed JSON
+        res = Path(tmp) / "pysph_dam_break_3d.json"
+        subprocess.run([str(py), str(ROOT / "benchmarks" / "pysph" / "run_pysph_dam_break_3d.py"), "--reps", "3",
+                        "--threads", *map(str, threads), "--out", str(res)], check=True)
+        data = json.loads(res.read_text())
     return {k: v for k, v in _pysph_rates(data).items()}
 
 
