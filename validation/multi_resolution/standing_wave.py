@@ -55,7 +55,6 @@ kernel against the coarse spacing, Gaussian h/dx = 2, leaves the two-band period
 H/dx = 20 (0.26 % at H/dx = 10) with the single-resolution decay (x 1.07); the Wendland kernel at h/dx = 2
 (as narrow as the default) 2.2 %.
 """
-import argparse
 import datetime
 import json
 import math
@@ -67,6 +66,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "validation" / "stability"))
+from envelope import Metrics, parse_args  # noqa: E402  (the shared --out/--json/--only and metrics document)
+
 SCENE = ROOT / "config" / "cases" / "hydrostatic_tank.yaml"
 LENGTH = 0.4  # m, L: kH = pi/2 with the depth below
 DEPTH = 0.2  # m, H (the scene's)
@@ -249,55 +251,34 @@ def compare(num, den):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--out", default="results/validation/multi_resolution/standing_wave")
-    ap.add_argument("--json", default=None, help="also write the metrics here (rows merged into an existing file)")
-    ap.add_argument("--only", nargs="*", default=None,
-                    help="row names, e.g. 'single, H/dx = 20' (default: all; none: only the comparisons of the rows "
-                    "in the JSON)")
-    ap.add_argument("--periods", type=float, default=N_PERIODS,
-                    help="run length in linear periods (of the rows that give none)")
-    args = ap.parse_args(argv)
-    unknown = [n for n in args.only or () if n not in ROWS]
-    if unknown:
-        ap.error(f"unknown rows {unknown}; the rows: {list(ROWS)}")
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     from shipwave.analysis.standing_wave import linear_period, wavenumber
-    from solver.io.run_record import cpu_model  # the CPU in the JSON (machines differ)
 
-    target = Path(args.json) if args.json else out / "metrics.json"
-    doc = json.loads(target.read_text()) if target.is_file() else {}
-    doc.update(scene="config/cases/hydrostatic_tank.yaml", length_m=LENGTH, depth_m=DEPTH, amplitude_m=AMPLITUDE,
-               kH=wavenumber(LENGTH) * DEPTH, linear_period_s=linear_period(LENGTH, DEPTH),
-               slab_layers=SLAB_LAYERS, band_layers=BAND_LAYERS, ratio=RATIO, periods=args.periods,
-               target_period_rel_diff=TARGET, cpu=cpu_model(),
-               command="python validation/multi_resolution/standing_wave.py --json "
-                       "validation/multi_resolution/standing_wave_metrics.json")
-    rows = doc.setdefault("rows", {})
-    for i, name in enumerate(ROWS):
-        if args.only is not None and name not in args.only:
-            continue
-        metrics, rec_cb, _ = run_case(ROWS[name], args.periods)
-        metrics["case"] = ROWS[name]
-        metrics["date"] = datetime.date.today().isoformat()
-        rows[name] = metrics
-        np.savez_compressed(out / f"elevation_{i}.npz", t=np.array([r["t"] for r in rec_cb.rows]),
+    args = parse_args(__doc__, "results/validation/multi_resolution/standing_wave", argv,
+                      extra=lambda ap: ap.add_argument("--periods", type=float, default=N_PERIODS,
+                                                       help="run length in linear periods (of the rows that give none)"))
+    metrics = Metrics(args, __file__, scene=str(SCENE.relative_to(ROOT)), names=ROWS, length_m=LENGTH, depth_m=DEPTH,
+                      amplitude_m=AMPLITUDE, kH=wavenumber(LENGTH) * DEPTH,
+                      linear_period_s=linear_period(LENGTH, DEPTH), slab_layers=SLAB_LAYERS, band_layers=BAND_LAYERS,
+                      ratio=RATIO, periods=args.periods, target_period_rel_diff=TARGET)
+    for name, case in metrics.selected(ROWS):
+        row, rec_cb, _ = run_case(case, args.periods)
+        row["case"] = case
+        row["date"] = datetime.date.today().isoformat()
+        np.savez_compressed(metrics.out / f"elevation_{list(ROWS).index(name)}.npz",
+                            t=np.array([r["t"] for r in rec_cb.rows]),
                             eta_lo=np.array([r["eta_lo"] for r in rec_cb.rows]),
                             eta_hi=np.array([r["eta_hi"] for r in rec_cb.rows]),
                             eta_columns=np.array([r["eta_columns"] for r in rec_cb.rows]),
                             columns_x=rec_cb.columns_x)
-        print(name, json.dumps({k: v for k, v in metrics.items() if not isinstance(v, (dict, list))}), flush=True)
-        target.parent.mkdir(parents=True, exist_ok=True)
-        target.write_text(json.dumps(doc, indent=2) + "\n")
-    # the rows in ROWS's order (a row of an older version of this script kept after them), the comparisons anew
-    doc["rows"] = rows = {**{k: rows[k] for k in ROWS if k in rows}, **rows}
-    doc["comparisons"] = comparisons = {}
+        scalars = {k: v for k, v in row.items() if not isinstance(v, (dict, list))}
+        metrics.add(name, row, f"{name} {json.dumps(scalars)}")
+    rows = metrics.doc["rows"]
+    metrics.doc["comparisons"] = comparisons = {}
     for label, (num, den) in COMPARISONS.items():
         if "period_s" in rows.get(num, {}) and "period_s" in rows.get(den, {}):
             comparisons[label] = compare(rows[num], rows[den])
             print(f"{label}:", json.dumps(comparisons[label]), flush=True)
-    target.write_text(json.dumps(doc, indent=2) + "\n")
+    metrics.write()
     return 0
 
 

@@ -80,12 +80,12 @@ def run_row(over, t_nondim=T_NONDIM):
     tank = tank_metrics(sim, depth, g, rho0)  # the plateau and bottom pressure as validation/hydrostatic_tank
     out["kinetic_energy_plateau_rel"] = tank["kinetic_energy_plateau_rel"]
     out["bottom_pressure_rel_error"] = tank["bottom_pressure_rel_error"]
-    p = scene.eos.pressure(f.rho)
     bands = [b for b in sim.boundaries if b.name == "multi_resolution"]
     if bands:
         mr = bands[0].record(sim)
         order = np.argsort(f.id)
-        x, pp, coarse = f.x[order], p[order], np.asarray(f.m[order]) > mr["coarse_mass_threshold_kg"]
+        x, pp = f.x[order], scene.eos.pressure(f.rho)[order]
+        coarse = np.asarray(f.m[order]) > mr["coarse_mass_threshold_kg"]
         coarse0 = m > mr["coarse_mass_threshold_kg"]
         z_i, dxc = mr["interface_z"], max(sp[2] for sp in mr["coarse_spacing"])
         resid = pp - rho0 * g * (depth - x[:, 2])

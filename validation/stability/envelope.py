@@ -1,11 +1,13 @@
-"""The shared preamble of the stability-envelope scripts (validation/stability/*.py).
+"""The shared preamble of the validation scripts that write a metrics document row by row
+(validation/stability/*.py, validation/multi_resolution/tank.py and standing_wave.py).
 
-Every script takes ``--out DIR`` (its results folder; ``DIR/metrics.json`` is always written),
-``--json FILE`` (also write the metrics there: the committed copy next to the script) and ``--only NAME
-...`` (rerun only these rows; the other rows of an earlier ``--json`` file are kept, so a committed file
-can be brought up to date row by row).  The metrics document records the scene, the exact command, the
-CPU model and numba's thread count, then one entry per row under ``rows``, and is rewritten atomically
-after every row, so a run stopped part-way leaves the rows it finished.
+Every script takes ``--out DIR`` (its results folder; ``DIR/metrics.json`` is always written), ``--json
+FILE`` (also write the metrics there: the committed copy next to the script) and ``--only NAME ...`` (rerun
+only these rows; the other rows of an earlier ``--json`` file are kept, so a committed file can be brought
+up to date row by row; ``--only`` with no name reruns none, for a script that derives values from its rows
+to recompute them; a name the script does not define is refused). The metrics document records the scene,
+the exact command, the CPU model and numba's thread count, then one entry per row under ``rows``, and is
+rewritten atomically after every row, so a run stopped part-way leaves the rows it finished.
 
 A script uses it as::
 
@@ -45,7 +47,8 @@ def parse_args(doc: str, default_out: str, argv=None, extra=None) -> argparse.Na
     ap = argparse.ArgumentParser(description=(doc or "").split("\n\n")[0])
     ap.add_argument("--out", default=default_out, help=f"results folder (default {default_out})")
     ap.add_argument("--json", default=None, help="also write the metrics here (the committed copy)")
-    ap.add_argument("--only", nargs="*", default=None, help="run only these rows (names as in the script's CASES)")
+    ap.add_argument("--only", nargs="*", default=None,
+                    help="run only these rows (names as in the script's CASES; no name: no row)")
     ap.add_argument("--child", default=None, help=argparse.SUPPRESS)  # run_isolated: compute this row only
     if extra is not None:
         extra(ap)
@@ -75,13 +78,16 @@ class Metrics:
         self.doc = {"scene": scene, "command": " ".join(["python", str(rel), *map(shlex.quote, args.argv)]),
                     "cpu": cpu_model(), "threads": numba.get_num_threads(), **header, "rows": {}}
         names = list(names)
+        unknown = [k for k in self.only or () if k not in names]
+        if unknown:
+            raise SystemExit(f"{rel}: --only {unknown}: no such rows; the rows: {names}")
         if args.json and Path(args.json).exists():  # keep rows of an earlier run not rerun now (--only)
             old = json.loads(Path(args.json).read_text()).get("rows", {})
             self.doc["rows"] = {k: old[k] for k in names if k in old}
 
     def selected(self, cases: dict):
         """The (name, case) pairs of ``cases`` that ``--only`` selects (all without it)."""
-        return [(k, v) for k, v in cases.items() if not self.only or k in self.only]
+        return [(k, v) for k, v in cases.items() if self.only is None or k in self.only]
 
     def add(self, name: str, row: dict, line: str = None) -> dict:
         """Record one row, print ``line`` (default: the row without its error text beyond 200 characters)
