@@ -146,3 +146,23 @@ def test_refused_with_open_boundaries():
     scene = Path(__file__).resolve().parents[3] / "config" / "cases" / "open_channel.yaml"
     with pytest.raises(SceneError, match="with open_boundaries"):
         load_scene(scene, overrides={"particle_shifting": {"coefficient": 1.0}})
+
+
+def test_wall_images_kept_between_steps_shift_as_fresh_ones():
+    """Next to a mirror floor the shift reads the particles' images; the shifter keeps the images' own wall
+    object between steps (rebuilt only for another walls object): three steps with it move every particle
+    exactly as three shifters that each build the images afresh, and the images matter (the floor's layer
+    moves differently without them)."""
+    from solver.boundaries import MirrorWalls, WallPlane
+
+    walls = MirrorWalls([WallPlane.of("z", "min", 0.0)], (0.0, 0.0, -9.81))
+    kept, fresh, bare = _block(jitter=0.2), _block(jitter=0.2), _block(jitter=0.2)
+    shifter = ParticleShifting(1.0)
+    for _ in range(3):
+        shifter.shift(kept, KERNEL, H, DX, dt=0.01, walls=walls, eos=EOS)
+        ParticleShifting(1.0).shift(fresh, KERNEL, H, DX, dt=0.01, walls=walls, eos=EOS)
+        ParticleShifting(1.0).shift(bare, KERNEL, H, DX, dt=0.01, eos=EOS)
+    assert shifter._images[0] is walls
+    np.testing.assert_array_equal(kept.x, fresh.x)
+    floor = fresh.x[:, 2] < 1.5 * DX
+    assert np.abs(fresh.x[floor] - bare.x[floor]).max() > 1e-3 * DX
